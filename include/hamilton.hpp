@@ -1,0 +1,11 @@
+// hamilton.hpp: the umbrella header for the core (layers 1-8); adapters are included apart.
+#pragma once
+
+#include "hamilton/complex.hpp"
+#include "hamilton/concepts.hpp"
+#include "hamilton/config.hpp"
+#include "hamilton/matrix.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/rational.hpp"
+#include "hamilton/rotation.hpp"
+#include "hamilton/vector.hpp"

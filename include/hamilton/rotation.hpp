@@ -1,0 +1,87 @@
+// hamilton/rotation.hpp: the rotation algebra that needs no square root: the sandwich q v q̄,
+// the rotation of a vector by a unit or any non-zero quaternion, and the rotation matrix.
+// Layer 7: includes quaternion.hpp and matrix.hpp. Active rotations, right-handed axes.
+#pragma once
+
+#include "concepts.hpp"
+#include "detail/scalar.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace hamilton {
+
+/** The vector part of q v q̄, which is |q|² times the rotation of v by q; no division, so exact
+ *  over any ring. With q = w + u: (w² − u·u) v + 2 (u·v) u + 2 w (u × v). */
+template<ring_scalar T> constexpr vec3<T> sandwich(const quaternion<T>& q, const vec3<T>& v) {
+  const vec3<T> u = vec(q);
+  return v * T(q.w * q.w - dot(u, u)) + u * T(T(2) * dot(u, v)) + cross(u, v) * T(T(2) * q.w);
+}
+
+/** The matrix S of v ↦ q v q̄, so that `S * v == sandwich(q, v)`: |q|² times the rotation
+ *  matrix, exact over any ring. */
+template<ring_scalar T> constexpr mat3<T> sandwich_matrix(const quaternion<T>& q) {
+  const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const T two(2);
+  return {{{T(ww + xx - yy - zz), T(two * (xy - wz)), T(two * (xz + wy))},
+           {T(two * (xy + wz)), T(ww - xx + yy - zz), T(two * (yz - wx))},
+           {T(two * (xz - wy)), T(two * (yz + wx)), T(ww - xx - yy + zz)}}};
+}
+
+/** The rotation of v by a unit quaternion q, q v q̄, in the two-cross-product form
+ *  t = 2 u × v, v' = v + w t + u × t. `rotate(p * q, v) == rotate(p, rotate(q, v))`.
+ *  Precondition: |q|² = 1 (exactly for exact scalars; within 2⁻²⁶ in double, 2⁻¹² in float). */
+template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) {
+  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(q)), "the quaternion is a unit quaternion");
+  const vec3<T> u = vec(q);
+  const vec3<T> t = cross(u, v) * T(2);
+  return v + t * q.w + cross(u, t);
+}
+
+/** The rotation matrix R of a unit quaternion, `R * v == rotate(q, v)`:
+ *  [1−2(y²+z²), 2(xy−wz), 2(xz+wy); 2(xy+wz), 1−2(x²+z²), 2(yz−wx); 2(xz−wy), 2(yz+wx), 1−2(x²+y²)].
+ *  Precondition: |q|² = 1, as for `rotate`. */
+template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
+  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(q)), "the quaternion is a unit quaternion");
+  const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const T one(1), two(2);
+  return {{{T(one - two * (yy + zz)), T(two * (xy - wz)), T(two * (xz + wy))},
+           {T(two * (xy + wz)), T(one - two * (xx + zz)), T(two * (yz - wx))},
+           {T(two * (xz - wy)), T(two * (yz + wx)), T(one - two * (xx + yy))}}};
+}
+
+namespace detail {
+// q scaled so that |q|² can be formed without overflow or underflow (floating point only; an
+// exact q is returned as is). The rotation of q/m is the rotation of q.
+template<class T> constexpr quaternion<T> rescaled(const quaternion<T>& q) {
+  if constexpr (is_exact_scalar<T>) {
+    return q;
+  } else {
+    const T m = largest_magnitude(q.w, q.x, q.y, q.z);
+    return {q.w / m, q.x / m, q.y / m, q.z / m};
+  }
+}
+}  // namespace detail
+
+/** The rotation of v by any non-zero quaternion, q v q⁻¹ = sandwich(q, v) / |q|²: exact over
+ *  an exact field (rationals), and scaled first in floating point so that huge and tiny q
+ *  work. Precondition: q != 0. */
+template<field_scalar T> constexpr vec3<T> rotate_exact(const quaternion<T>& q, const vec3<T>& v) {
+  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  const quaternion<T> s = detail::rescaled(q);
+  return sandwich(s, v) / squared_norm(s);
+}
+
+/** The rotation matrix of any non-zero quaternion, sandwich_matrix(q) / |q|², so that
+ *  `to_matrix_exact(q) * v == rotate_exact(q, v)`. Precondition: q != 0. */
+template<field_scalar T> constexpr mat3<T> to_matrix_exact(const quaternion<T>& q) {
+  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  const quaternion<T> s = detail::rescaled(q);
+  const mat3<T> m = sandwich_matrix(s);
+  const T n = squared_norm(s);
+  return mat3<T>::from_rows(row(m, 0) / n, row(m, 1) / n, row(m, 2) / n);
+}
+
+}  // namespace hamilton
