@@ -14,7 +14,7 @@
 namespace hamilton {
 
 /** The quaternion w + xi + yj + zk over a ring T. An aggregate, scalar first:
- *  `quaternion<int>{1, 2, 3, 4}` is 1 + 2i + 3j + 4k; `quaternion<int>{5}` is the real 5. */
+ *  `quaternion<int>{1, 2, 3, 4}` is 1 + 2i + 3j + 4k. */
 template<class T>
 struct quaternion {
   T w, x, y, z;
