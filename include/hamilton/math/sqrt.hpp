@@ -43,10 +43,10 @@ constexpr double sqrt_bitwise(double x) noexcept {
   return from_bits<double>((std::uint64_t(biased - 1) << 52) + r);
 }
 
-template<class F> constexpr F sqrt_special(F x) noexcept {  // NaN, ±0, +inf and x < 0
-  if (x == F(0) || is_nan(x)) return x + x;  // ±0 stays, a NaN stays quiet
-  if (x < F(0)) return std::numeric_limits<F>::quiet_NaN();
-  return x;  // +inf
+// NaN, ±0, +inf and x < 0, without arithmetic (constant evaluation refuses arithmetic on NaN).
+template<class F> constexpr F sqrt_special(F x) noexcept {
+  if (is_nan(x) || x == F(0) || x > F(0)) return x;  // NaN, ±0, +inf
+  return std::numeric_limits<F>::quiet_NaN();
 }
 }  // namespace detail
 
