@@ -1,10 +1,12 @@
 // hamilton/vector.hpp: vec3, the three-component vector that rotations act on.
-// Layer 5: includes concepts.hpp.
+// Layer 5: includes concepts.hpp and detail/norm.hpp (math/sqrt.hpp).
 #pragma once
 
+#include <optional>
 #include <type_traits>
 
 #include "concepts.hpp"
+#include "detail/norm.hpp"
 
 namespace hamilton {
 
@@ -46,5 +48,20 @@ template<ring_scalar T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>&
 }
 /** |a|² = a·a, exact over an exact ring. */
 template<ring_scalar T> constexpr T squared_norm(const vec3<T>& a) { return dot(a, a); }
+
+/** |a|, without overflow or underflow for huge or tiny a. */
+template<real_field_scalar T> constexpr T norm(const vec3<T>& a) { return detail::norm_of(a.x, a.y, a.z, T(0)); }
+/** a / |a|. Precondition: a != 0; `try_normalize` is the checked form. */
+template<real_field_scalar T> constexpr vec3<T> normalize(const vec3<T>& a) {
+  HAMILTON_EXPECTS(!(a == vec3<T>{T(0), T(0), T(0)}), "the vector is not zero");
+  const T n = norm(a);
+  return {a.x / n, a.y / n, a.z / n};
+}
+/** a / |a|, or nullopt when a == 0. */
+template<real_field_scalar T> constexpr std::optional<vec3<T>> try_normalize(const vec3<T>& a) {
+  if (a == vec3<T>{T(0), T(0), T(0)}) return std::nullopt;
+  const T n = norm(a);
+  return vec3<T>{a.x / n, a.y / n, a.z / n};
+}
 
 }  // namespace hamilton

@@ -1,0 +1,34 @@
+// hamilton/detail/norm.hpp: the overflow-safe Euclidean norm of up to four real components.
+// Layer 3 detail: includes math/sqrt.hpp and detail/scalar.hpp. Not public API.
+#pragma once
+
+#include <limits>
+
+#include "../math/detail/fp.hpp"
+#include "../math/sqrt.hpp"
+#include "scalar.hpp"
+
+namespace hamilton {
+namespace detail {
+// |q| = √(a² + b² + c² + d²): the plain form where the largest component m is safely in range,
+// else with the components scaled by a power of two (exactly) so that the squares neither
+// overflow nor underflow. An infinite component gives +inf, else a NaN gives NaN, with no
+// arithmetic on either (constant evaluation refuses it).
+template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
+  namespace fp = math::detail;
+  if (fp::is_inf(a) || fp::is_inf(b) || fp::is_inf(c) || fp::is_inf(d)) return std::numeric_limits<T>::infinity();
+  if (fp::is_nan(a) || fp::is_nan(b) || fp::is_nan(c) || fp::is_nan(d)) return std::numeric_limits<T>::quiet_NaN();
+  const T m = largest_magnitude(a, b, c, d);
+  constexpr int limit = fp::ieee<T>::bias / 2 - fp::ieee<T>::mantissa_bits;  // 2^±limit squared is far from the edges
+  if (m == T(0)) return T(0);
+  const int e = fp::exponent_field(m) - fp::ieee<T>::bias;
+  if (e > -limit && e < limit) return math::sqrt(a * a + b * b + c * c + d * d);
+  // m 2^shift is in [1, 2) for a normal m, and at least 2 for a subnormal one.
+  const int shift = e < 1 - fp::ieee<T>::bias ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : -e;
+  const T sa = fp::scale_by_power_of_two(a, shift), sb = fp::scale_by_power_of_two(b, shift),
+          sc = fp::scale_by_power_of_two(c, shift), sd = fp::scale_by_power_of_two(d, shift);
+  return fp::scale_by_power_of_two(math::sqrt(sa * sa + sb * sb + sc * sc + sd * sd), -shift);
+}
+}  // namespace detail
+
+}  // namespace hamilton
