@@ -53,11 +53,11 @@ template<class F> mat3<F> from_eigen(const Eigen::Matrix<F, 3, 3>& m) {
   return {{{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}}};
 }
 
-// Norms and componentwise errors, in long double
-template<class F> L norm(const quaternion<F>& q) {
+// Norms and componentwise errors, in long double (norm_ld, not norm: hamilton::norm is found by ADL)
+template<class F> L norm_ld(const quaternion<F>& q) {
   return std::sqrt(L(q.w) * L(q.w) + L(q.x) * L(q.x) + L(q.y) * L(q.y) + L(q.z) * L(q.z));
 }
-template<class F> L norm(const vec3<F>& v) { return std::sqrt(L(v.x) * L(v.x) + L(v.y) * L(v.y) + L(v.z) * L(v.z)); }
+template<class F> L norm_ld(const vec3<F>& v) { return std::sqrt(L(v.x) * L(v.x) + L(v.y) * L(v.y) + L(v.z) * L(v.z)); }
 template<class F> L difference(F a, F b) { return std::fabs(L(a) - L(b)); }
 template<class F> L max_difference(const quaternion<F>& a, const quaternion<F>& b) {
   return std::fmax(std::fmax(difference(a.w, b.w), difference(a.x, b.x)), std::fmax(difference(a.y, b.y), difference(a.z, b.z)));
@@ -88,7 +88,7 @@ template<class F> void product_matches_eigen() {
   const quaternion<F> e = from_eigen<F>(to_eigen(p) * to_eigen(q));
   RC_LOG() << "hamilton: " << h << "\nEigen:    " << e << '\n';
   const L error = max_difference(h, e);
-  const L tolerance = 2 * gamma<F>(4) * norm(p) * norm(q) + underflow_slack<F>();
+  const L tolerance = 2 * gamma<F>(4) * norm_ld(p) * norm_ld(q) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
 }
 
@@ -113,8 +113,33 @@ template<class F> void squared_norm_matches_eigen() {
   const F e = to_eigen(q).squaredNorm();
   RC_LOG() << "hamilton: " << hamilton_test::show_scalar(h) << "\nEigen:    " << hamilton_test::show_scalar(e) << '\n';
   const L error = difference(h, e);
-  const L tolerance = 2 * gamma<F>(4) * norm(q) * norm(q) + underflow_slack<F>();
+  const L tolerance = 2 * gamma<F>(4) * norm_ld(q) * norm_ld(q) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
+}
+
+// Norm: hamilton forms the sum of squares directly where that cannot overflow or underflow, and
+// otherwise scales by a power of two first (exactly), so in both cases its result, like
+// Eigen's sqrt(squaredNorm()), is sqrt(|q|^2 (1 + gamma(4))) rounded: within gamma(4)/2 + u
+// (3u) of |q|. Tolerance: 6u = 3 eps |q|.
+template<class F> void norm_matches_eigen() {
+  const quaternion<F> q = *scaled_quaternion<F>(max_exponent<F>);
+  const F h = norm(q);
+  const F e = to_eigen(q).norm();
+  RC_LOG() << "hamilton: " << hamilton_test::show_scalar(h) << "\nEigen:    " << hamilton_test::show_scalar(e) << '\n';
+  const L error = difference(h, e);
+  const L tolerance = 3 * eps<F>() * norm_ld(q) + underflow_slack<F>();
+  RC_ASSERT(error <= tolerance);
+}
+
+// Normalize: each library divides the components by its norm, which is within 3u of |q| (see
+// norm): each component of q/|q| (at most 1) is then within 4u. Tolerance: 8u = 4 eps, absolute.
+template<class F> void normalize_matches_eigen() {
+  const quaternion<F> q = *scaled_quaternion<F>(max_exponent<F>);
+  const quaternion<F> h = normalize(q);
+  const quaternion<F> e = from_eigen<F>(to_eigen(q).normalized());
+  RC_LOG() << "hamilton: " << h << "\nEigen:    " << e << '\n';
+  const L error = max_difference(h, e);
+  RC_ASSERT(error <= 4 * eps<F>());
 }
 
 // Inverse: hamilton scales by the largest component m first: s = q/m (1 rounding), n = |s|^2
@@ -128,7 +153,7 @@ template<class F> void inverse_matches_eigen() {
   const quaternion<F> e = from_eigen<F>(to_eigen(q).inverse());
   RC_LOG() << "hamilton: " << h << "\nEigen:    " << e << '\n';
   const L error = max_difference(h, e);
-  const L tolerance = (gamma<F>(9) + gamma<F>(5)) / norm(q) + underflow_slack<F>();
+  const L tolerance = (gamma<F>(9) + gamma<F>(5)) / norm_ld(q) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
 }
 
@@ -145,7 +170,7 @@ template<class F> void rotate_matches_eigen() {
   const vec3<F> e = from_eigen<F>(to_eigen(q) * to_eigen(v));
   RC_LOG() << "unit q:   " << q << "\nhamilton: " << h << "\nEigen:    " << e << '\n';
   const L error = max_difference(h, e);
-  const L tolerance = 28 * eps<F>() * norm(v) + underflow_slack<F>();
+  const L tolerance = 28 * eps<F>() * norm_ld(v) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
 }
 
@@ -176,7 +201,7 @@ template<class F> void rotate_exact_matches_eigen() {
   const vec3<F> e = from_eigen<F>(to_eigen(q).normalized() * to_eigen(v));
   RC_LOG() << "hamilton: " << h << "\nEigen:    " << e << '\n';
   const L error = max_difference(h, e);
-  const L tolerance = 40 * eps<F>() * norm(v) + underflow_slack<F>();
+  const L tolerance = 40 * eps<F>() * norm_ld(v) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
 }
 
@@ -209,7 +234,7 @@ template<class F> void sandwich_matches_eigen() {
   const vec3<F> e = from_eigen<F>(Eigen::Matrix<F, 3, 1>((eq * ev * eq.conjugate()).vec()));
   RC_LOG() << "hamilton: " << h << "\nEigen:    " << e << '\n';
   const L error = max_difference(h, e);
-  const L tolerance = 18 * eps<F>() * norm(q) * norm(q) * norm(v) + underflow_slack<F>();
+  const L tolerance = 18 * eps<F>() * norm_ld(q) * norm_ld(q) * norm_ld(v) + underflow_slack<F>();
   RC_ASSERT(error <= tolerance);
 }
 
@@ -223,6 +248,8 @@ template<class F> void sandwich_matches_eigen() {
 HAMILTON_EIGEN_PROPERTY("p * q == Eigen p * q within 4 eps |p||q|", product_matches_eigen)
 HAMILTON_EIGEN_PROPERTY("conjugate(q) == Eigen q.conjugate() bit for bit", conjugate_matches_eigen)
 HAMILTON_EIGEN_PROPERTY("squared_norm(q) == Eigen q.squaredNorm() within 4 eps |q|^2", squared_norm_matches_eigen)
+HAMILTON_EIGEN_PROPERTY("norm(q) == Eigen q.norm() within 3 eps |q|", norm_matches_eigen)
+HAMILTON_EIGEN_PROPERTY("normalize(q) == Eigen q.normalized() within 4 eps", normalize_matches_eigen)
 HAMILTON_EIGEN_PROPERTY("inverse(q) == Eigen q.inverse() within 7 eps / |q|", inverse_matches_eigen)
 HAMILTON_EIGEN_PROPERTY("rotate(unit q, v) == Eigen q * v within 28 eps |v|", rotate_matches_eigen)
 HAMILTON_EIGEN_PROPERTY("to_matrix(unit q) == Eigen q.toRotationMatrix() within 5 eps", to_matrix_matches_eigen)
