@@ -36,6 +36,9 @@ struct plane_series {
   double arc_scale = 1.0;           // arcs run at this fraction of the points' radius: a second
                                     // series on the same circle takes another (0.8) to stay apart
   double label_distance = 12;       // pixels from the dot, outwards; negative puts labels inside
+  double label_turn = 30;           // degrees the label is turned counter-clockwise off the radius
+  double label_size = 18;           // font size of the labels
+  double dot_radius = 5;            // a smaller dot shows over another series' dot at the same point
 };
 
 /** The complex plane from −extent to extent on both axes, drawn `size` pixels square. */
@@ -45,19 +48,24 @@ class plane_plot {
       : title_(std::move(title)), extent_(extent), size_(size) {}
 
   void add(plane_series series) { series_.push_back(std::move(series)); }
+  /** A second, smaller line under the title. */
+  void subtitle(std::string text) { subtitle_ = std::move(text); }
 
-  /** The whole SVG document: a title band above the square plot. */
+  /** The whole SVG document: a title band above the square plot, the legend in a band below. */
   std::string svg() const {
-    const std::string width = num(size_), height = num(size_ + header);
+    const double header = header_height();
+    const std::string width = num(size_), height = num(size_ + header + 16 + 22 * double(series_.size()));
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + width + "\" height=\"" + height +
            "\" viewBox=\"0 0 " + width + " " + height + "\" font-family=\"sans-serif\">\n";
     out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     out += definitions();
     out += text(size_ / 2.0, 30, title_, "middle", " font-size=\"20\" font-weight=\"bold\"");
+    if (!subtitle_.empty()) out += text(size_ / 2.0, 54, subtitle_, "middle", " font-size=\"15\" fill=\"#333\"");
     out += "<g transform=\"translate(0," + num(header) + ")\">\n";
     out += axes();
     for (std::size_t s = 0; s < series_.size(); ++s) out += draw(series_[s], s);
+    out += "</g>\n<g transform=\"translate(0," + num(header + size_) + ")\">\n";
     out += legend();
     out += "</g>\n</svg>\n";
     return out;
@@ -74,10 +82,12 @@ class plane_plot {
   std::string title_;
   double extent_;
   int size_;
+  std::string subtitle_;
   std::vector<plane_series> series_;
 
   static constexpr double pi = 3.14159265358979323846;
-  static constexpr double dot_radius = 5, font = 16, header = 44;
+  static constexpr double font = 16;
+  double header_height() const { return subtitle_.empty() ? 44 : 66; }
 
   // Plane to pixels: y grows downwards in SVG.
   double scale() const { return (size_ / 2.0) / extent_; }
@@ -164,30 +174,34 @@ class plane_plot {
       bool repeated = false;
       for (plane_point& q : shown)
         if (std::hypot(p.re - q.re, p.im - q.im) < 1e-9) {
-          if (q.label != p.label && !p.label.empty()) q.label += " = " + p.label;
+          if (q.label.empty()) q.label = p.label;
+          else if (q.label != p.label && !p.label.empty()) q.label += " = " + p.label;
           repeated = true;
         }
       if (!repeated) shown.push_back(p);
     }
     for (const plane_point& p : shown) {
-      s += "<circle cx=\"" + num(px(p.re)) + "\" cy=\"" + num(py(p.im)) + "\" r=\"" + num(dot_radius) +
+      s += "<circle cx=\"" + num(px(p.re)) + "\" cy=\"" + num(py(p.im)) + "\" r=\"" + num(series.dot_radius) +
            "\" fill=\"" + c + "\"/>\n";
-      s += label(p, c, series.label_distance);
+      s += label(p, series);
     }
     return s + "</g>\n";
   }
 
-  // The label `distance` pixels from the point along the radius (outwards when positive),
-  // turned 30° counter-clockwise off it so that it clears the axes; a white halo keeps it
+  // The label `label_distance` pixels from the point along the radius (outwards when positive),
+  // turned `label_turn` counter-clockwise off it (30° clears the axes); a white halo keeps it
   // legible over lines.
-  std::string label(const plane_point& p, const std::string& color, double distance) const {
-    const double r = std::hypot(p.re, p.im), angle = (r > 0 ? std::atan2(p.im, p.re) : pi / 4) + pi / 6;
+  std::string label(const plane_point& p, const plane_series& series) const {
+    const std::string& color = series.color;
+    const double distance = series.label_distance, size = series.label_size;
+    const double r = std::hypot(p.re, p.im),
+                 angle = (r > 0 ? std::atan2(p.im, p.re) : pi / 4) + series.label_turn * pi / 180;
     const double ux = std::cos(angle) * (distance < 0 ? -1 : 1), uy = std::sin(angle) * (distance < 0 ? -1 : 1);
     const double d = std::fabs(distance);
-    const double x = px(p.re) + ux * d, y = py(p.im) - uy * d + font * 0.35 - uy * font * 0.45;
+    const double x = px(p.re) + ux * d, y = py(p.im) - uy * d + size * 0.3 - uy * size * 0.4;
     const char* anchor = ux > 0.3 ? "start" : ux < -0.3 ? "end" : "middle";
     return text(x, y, p.label, anchor,
-                " fill=\"" + color + "\" font-size=\"" + num(font + 2) +
+                " fill=\"" + color + "\" font-size=\"" + num(size) +
                     "\" font-weight=\"bold\" stroke=\"white\" stroke-width=\"4\" paint-order=\"stroke\"");
   }
 
@@ -201,8 +215,8 @@ class plane_plot {
     if (!arc) {
       // A chord, shortened at both ends so that it stops at the dots.
       const double dx = px(b.re) - px(a.re), dy = py(b.im) - py(a.im), length = std::hypot(dx, dy);
-      if (length < 3 * dot_radius) return "";
-      const double t = (dot_radius + 3) / length;
+      if (length < 3 * series.dot_radius) return "";
+      const double t = (series.dot_radius + 3) / length;
       std::string s = "<line x1=\"" + num(px(a.re) + dx * t) + "\" y1=\"" + num(py(a.im) + dy * t) + "\" x2=\"" +
                       num(px(b.re) - dx * t) + "\" y2=\"" + num(py(b.im) - dy * t) + "\" " + stroke + "/>\n";
       if (!step.empty())
@@ -215,7 +229,7 @@ class plane_plot {
     double turn = std::atan2(b.im, b.re) - from;
     while (turn <= 0) turn += 2 * pi;
     const double radius = ra * series.arc_scale, pixels = radius * scale();
-    const double gap = (dot_radius + 4) / pixels;  // radians left free at each end, clear of the dots
+    const double gap = (series.dot_radius + 4) / pixels;  // radians left free at each end, clear of the dots
     if (turn <= 2 * gap) return "";
     const double start = from + gap, end = from + turn - gap;
     std::string s = "<path d=\"M" + num(px(radius * std::cos(start))) + "," + num(py(radius * std::sin(start))) +
@@ -232,7 +246,7 @@ class plane_plot {
 
   std::string legend() const {
     std::string s;
-    double y = 60;
+    double y = 20;
     for (std::size_t i = 0; i < series_.size(); ++i, y += 22) {
       s += "<line x1=\"20\" y1=\"" + num(y - 5) + "\" x2=\"48\" y2=\"" + num(y - 5) + "\" stroke=\"" +
            series_[i].color + "\" stroke-width=\"2\" marker-end=\"url(#" + arrow_id(i) + ")\"/>\n";
