@@ -99,7 +99,7 @@ constexpr double asin_float_kernel(double s, double z) noexcept {
  *  Method: fdlibm's reduction to |u| ≤ 7/16 by atan(c) + atan((t − c)/(1 + ct)), c ∈ {1/2, 1, 3/2, inf},
  *  and an odd degree-23 minimax polynomial. atan(±0) is ±0, atan(±inf) is ±π/2 (rounded), NaN stays. */
 constexpr double atan(double x) noexcept {
-  if (detail::is_nan(x)) return x + x;
+  if (detail::is_nan(x)) return x;  // no arithmetic on a NaN: Clang refuses it in constant evaluation
   const double t = detail::abs(x);
   if (t < 0x1p-27) return x;  // atan(x) = x(1 − x²/3 ...) rounds to x
   if (t > 0x1p66) return detail::copy_sign(detail::half_pi_hi, x);  // π/2 − 1/t rounds to π/2; inf
@@ -111,11 +111,12 @@ constexpr double atan(double x) noexcept {
  *  −1/x (|u| ≤ tan(π/8)) and atan(x) = 0, π/4 or π/2 plus u + u·z·P(z), rounded once to float. */
 constexpr float atan(float x) noexcept {
   using namespace detail;
+  if (is_nan(x)) return x;
   const double t = abs(double(x));
   double u, base;
   if (t <= tan_pi_8) u = t, base = 0.0;
   else if (t <= tan_3pi_8) u = (t - 1.0) / (t + 1.0), base = quarter_pi_hi;
-  else u = -1.0 / t, base = half_pi_hi;  // also inf and NaN
+  else u = -1.0 / t, base = half_pi_hi;  // also inf
   return float(copy_sign(base + atan_float_kernel(u), double(x)));
 }
 
@@ -127,7 +128,7 @@ constexpr float atan(float x) noexcept {
  *  atan2(±inf, −inf) = ±3π/4; a NaN operand gives NaN. */
 constexpr double atan2(double y, double x) noexcept {
   using namespace detail;
-  if (is_nan(x) || is_nan(y)) return x + y;
+  if (is_nan(x) || is_nan(y)) return is_nan(x) ? x : y;
   double ay = abs(y), ax = abs(x);
   const bool x_negative = sign_bit(x);
   double r;
@@ -137,7 +138,7 @@ constexpr double atan2(double y, double x) noexcept {
     else r = x_negative ? 3.0 * quarter_pi_hi : quarter_pi_hi;  // 3·(π/4 rounded) rounds to 3π/4
   } else if (ay == 0.0) {
     r = x_negative ? pi_hi : 0.0;
-  } else if (ay > ax * 0x1p60) {  // also x = ±0; atan2 = π/2 ∓ |x/y| rounds to π/2
+  } else if (ax == 0.0 || ay * 0x1p-60 > ax) {  // atan2 = π/2 ∓ |x/y| rounds to π/2
     r = half_pi_hi;
   } else if (ay < ax * 0x1p-60) {  // atan(t) = t(1 − t²/3) rounds to t; π − t rounds to π
     r = x_negative ? pi_hi : ay / ax;
@@ -154,7 +155,7 @@ constexpr double atan2(double y, double x) noexcept {
  *  π − that for x < 0. Special cases (zeros, infinities, NaN) as the double atan2. */
 constexpr float atan2(float y, float x) noexcept {
   using namespace detail;
-  if (is_nan(x) || is_nan(y)) return x + y;
+  if (is_nan(x) || is_nan(y)) return is_nan(x) ? x : y;
   if (is_inf(x) || is_inf(y) || y == 0.0f || x == 0.0f) return float(atan2(double(y), double(x)));
   const double ay = abs(double(y)), ax = abs(double(x));
   double u, base;
@@ -176,7 +177,7 @@ constexpr double asin(double x) noexcept {
   const double ax = abs(x);
   if (!(ax < 1.0)) {
     if (ax == 1.0) return copy_sign(half_pi_hi, x);
-    return is_nan(x) ? x + x : std::numeric_limits<double>::quiet_NaN();
+    return is_nan(x) ? x : std::numeric_limits<double>::quiet_NaN();
   }
   if (ax < 0.5) {
     if (ax < 0x1p-27) return x;  // asin(x) = x(1 + x²/6 ...) rounds to x
@@ -195,7 +196,7 @@ constexpr double asin(double x) noexcept {
 constexpr float asin(float x) noexcept {
   using namespace detail;
   const double ax = abs(double(x));
-  if (!(ax <= 1.0)) return is_nan(x) ? x + x : std::numeric_limits<float>::quiet_NaN();
+  if (!(ax <= 1.0)) return is_nan(x) ? x : std::numeric_limits<float>::quiet_NaN();
   double r;
   if (ax < 0.5) {
     r = asin_float_kernel(ax, ax * ax);
@@ -216,7 +217,7 @@ constexpr double acos(double x) noexcept {
   if (!(ax < 1.0)) {
     if (x == 1.0) return 0.0;
     if (x == -1.0) return pi_hi;
-    return is_nan(x) ? x + x : std::numeric_limits<double>::quiet_NaN();
+    return is_nan(x) ? x : std::numeric_limits<double>::quiet_NaN();
   }
   if (ax < 0.5) {  // π/2 − x exactly as a pair, then the small rest
     if (ax < 0x1p-57) return half_pi_hi;
@@ -235,7 +236,7 @@ constexpr double acos(double x) noexcept {
 constexpr float acos(float x) noexcept {
   using namespace detail;
   const double ax = abs(double(x));
-  if (!(ax <= 1.0)) return is_nan(x) ? x + x : std::numeric_limits<float>::quiet_NaN();
+  if (!(ax <= 1.0)) return is_nan(x) ? x : std::numeric_limits<float>::quiet_NaN();
   if (ax < 0.5) return float(half_pi_hi - copy_sign(asin_float_kernel(ax, ax * ax), double(x)));
   const double z = (1.0 - ax) * 0.5;
   const double a = 2.0 * asin_float_kernel(math::sqrt(z), z);
