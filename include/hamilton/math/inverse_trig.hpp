@@ -3,6 +3,8 @@
 // Layer 3: standard headers and math/ only.
 #pragma once
 
+#include <limits>
+
 #include "detail/fp.hpp"
 #include "sqrt.hpp"
 
@@ -19,27 +21,24 @@ inline constexpr double quarter_pi_hi = 0x1.921fb54442d18p-1;
 // atan'(t), which atan2 uses for the rounding of y/x). Method and coefficients from fdlibm's
 // s_atan.c (Sun Microsystems, 1993): t is reduced by atan(t) = atan(c) + atan((t − c)/(1 + ct))
 // for c = 0, 1/2, 1, 3/2, inf (breakpoints 7/16, 11/16, 19/16, 39/16), atan(c) stored as hi + lo,
-// then atan(u) = u − u·P(u²) with an odd minimax polynomial of degree 23 (relative error
-// < 2^-57.6 on |u| ≤ 7/16, as we measured). The reduction is a table row, not a branch:
-// u = (a·t + b)/(c·t + d) with a·t + b exact; a row is {a, b, c, d, atan(c) hi, atan(c) lo}.
-inline constexpr double atan_reduction[5][6] = {
-    {1.0, 0.0, 0.0, 1.0, 0.0, 0.0},
-    {2.0, -1.0, 1.0, 2.0, 0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56},
-    {1.0, -1.0, 1.0, 1.0, quarter_pi_hi, 0x1.1a62633145c07p-55},
-    {1.0, -1.5, 1.5, 1.0, 0x1.f730bd281f69bp-1, 0x1.007887af0cbbdp-56},
-    {0.0, -1.0, 1.0, 0.0, half_pi_hi, half_pi_lo}};
-
+// where t − c is exact; then atan(u) = u − u·P(u²) with an odd minimax polynomial of degree 23
+// (relative error < 2^-57.6 on |u| ≤ 7/16, as we measured), evaluated by Estrin's scheme.
 constexpr two_term<double> atan_parts(double t, double correction) noexcept {
-  const int row = int(t >= 0.4375) + int(t >= 0.6875) + int(t >= 1.1875) + int(t >= 2.4375);
-  const double* k = atan_reduction[row];
-  const double u = (k[0] * t + k[1]) / (k[2] * t + k[3]), hi = k[4], lo = k[5];
-  // Even and odd powers of z = u² in two chains (as fdlibm), summed once
-  const double z = u * u, w = z * z;
-  const double s1 = z * (0x1.555555555550dp-2 + w * (0x1.24924920083ffp-3 + w * (0x1.745cdc54c206ep-4 +
-                    w * (0x1.10d66a0d03d51p-4 + w * (0x1.97b4b24760debp-5 + w * 0x1.0ad3ae322da11p-6)))));
-  const double s2 = w * (-0x1.999999998ebc4p-3 + w * (-0x1.c71c6fe231671p-4 + w * (-0x1.3b0f2af749a6dp-4 +
-                    w * (-0x1.dde2d52defd9ap-5 + w * -0x1.2b4442c6a6c2fp-5))));
-  const double tail = (u * (s1 + s2) - lo) - correction;
+  double u, hi, lo;
+  if (t < 0.4375) u = t, hi = 0.0, lo = 0.0;
+  else if (t < 0.6875) u = (2.0 * t - 1.0) / (2.0 + t), hi = 0x1.dac670561bb4fp-2, lo = 0x1.a2b7f222f65e2p-56;
+  else if (t < 1.1875) u = (t - 1.0) / (t + 1.0), hi = quarter_pi_hi, lo = 0x1.1a62633145c07p-55;
+  else if (t < 2.4375) u = (t - 1.5) / (1.0 + 1.5 * t), hi = 0x1.f730bd281f69bp-1, lo = 0x1.007887af0cbbdp-56;
+  else u = -1.0 / t, hi = half_pi_hi, lo = half_pi_lo;
+  const double z = u * u, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double c01 = 0x1.555555555550dp-2 + z * -0x1.999999998ebc4p-3;
+  const double c23 = 0x1.24924920083ffp-3 + z * -0x1.c71c6fe231671p-4;
+  const double c45 = 0x1.745cdc54c206ep-4 + z * -0x1.3b0f2af749a6dp-4;
+  const double c67 = 0x1.10d66a0d03d51p-4 + z * -0x1.dde2d52defd9ap-5;
+  const double c89 = 0x1.97b4b24760debp-5 + z * -0x1.2b4442c6a6c2fp-5;
+  const double c10 = 0x1.0ad3ae322da11p-6;
+  const double p = z * (((c01 + z2 * c23) + z4 * (c45 + z2 * c67)) + z8 * (c89 + z2 * c10));
+  const double tail = (u * p - lo) - correction;
   const two_term<double> h = fast_two_sum(hi, u);  // |u| < 0.45 hi, or hi = 0
   return {h.hi, h.lo - tail};
 }
@@ -59,16 +58,20 @@ constexpr double high_half(double s) noexcept {
   return from_bits<double>(to_bits(s) & 0xffffffff00000000u);
 }
 
+// 1.0 if the sign bit of x is set, else 0.0: arithmetic, so that compilers do not branch on it
+constexpr double sign_as_one(double x) noexcept { return double(to_bits(x) >> 63); }
+
 // atan2 of finite |y|, |x| > 0 with 2^-60 ≤ |y/x| ≤ 2^60, both scaled into [2^-960, 2^960], as
 // atan(t) for t = y/x rounded, corrected by the exact rounding error of t; x < 0 gives π − atan(t).
-constexpr double atan2_main(double ay, double ax, bool x_negative) noexcept {
+constexpr double atan2_main(double ay, double ax, double x) noexcept {
   const double t = ay / ax;
   const two_term<double> tx = two_product(t, ax);              // t·ax exactly
   const double correction = ((ay - tx.hi) - tx.lo) / (ax + t * ay);  // (ay/ax − t)/(1 + t²)
   const two_term<double> a = atan_parts(t, correction);
-  if (!x_negative) return a.hi + a.lo;
-  const two_term<double> d = fast_two_sum(pi_hi, -a.hi);
-  return d.hi + ((d.lo + pi_lo) - a.lo);
+  // x > 0: a.hi + a.lo; x < 0: (π − a.hi) + (π_lo − a.lo), with π − a.hi exact as a pair (no branch)
+  const double k = sign_as_one(x), sign = 1.0 - 2.0 * k;
+  const two_term<double> d = fast_two_sum(k * pi_hi, sign * a.hi);
+  return d.hi + ((d.lo + k * pi_lo) + sign * a.lo);
 }
 
 // The float functions compute in double with shorter polynomials, then round once.
@@ -145,7 +148,7 @@ constexpr double atan2(double y, double x) noexcept {
   } else {
     if (ax > 0x1p960 || ay > 0x1p960) ax *= 0x1p-600, ay *= 0x1p-600;  // exact: both > 2^900
     else if (ax < 0x1p-960 || ay < 0x1p-960) ax *= 0x1p600, ay *= 0x1p600;  // exact: both < 2^-900
-    r = atan2_main(ay, ax, x_negative);
+    r = atan2_main(ay, ax, x);
   }
   return copy_sign(r, y);
 }
@@ -162,8 +165,8 @@ constexpr float atan2(float y, float x) noexcept {
   if (ay <= ax * tan_pi_8) u = ay / ax, base = 0.0;
   else if (ay <= ax * tan_3pi_8) u = (ay - ax) / (ay + ax), base = quarter_pi_hi;
   else u = -ax / ay, base = half_pi_hi;
-  double r = base + atan_float_kernel(u);
-  if (sign_bit(x)) r = pi_hi - r;
+  const double k = sign_as_one(double(x));  // x < 0: π − atan
+  const double r = k * pi_hi + (1.0 - 2.0 * k) * (base + atan_float_kernel(u));
   return float(copy_sign(r, double(y)));
 }
 
@@ -227,8 +230,9 @@ constexpr double acos(double x) noexcept {
   const double z = (1.0 - ax) * 0.5;  // exact
   const double s = math::sqrt(z), head = high_half(s), c = (z - head * head) / (s + head);
   const double rest = c + s * asin_rational(z);  // 2 asin(√z) = 2(head + rest)
-  if (x < 0.0) return (pi_hi - 2.0 * head) + (pi_lo - 2.0 * rest);  // π − 2·head is exact
-  return 2.0 * (head + rest);
+  // x > 0: 2·head + 2·rest; x < 0: (π − 2·head) + (π_lo − 2·rest), π − 2·head exact (no branch)
+  const double k = sign_as_one(x), two = 2.0 - 4.0 * k;
+  return (k * pi_hi + two * head) + (k * pi_lo + two * rest);
 }
 
 /** The arc cosine of x for float, within 1 ulp. Method: in double, π/2 − asin(x) for |x| < 1/2,
@@ -240,7 +244,7 @@ constexpr float acos(float x) noexcept {
   if (ax < 0.5) return float(half_pi_hi - copy_sign(asin_float_kernel(ax, ax * ax), double(x)));
   const double z = (1.0 - ax) * 0.5;
   const double a = 2.0 * asin_float_kernel(math::sqrt(z), z);
-  return float(sign_bit(x) ? pi_hi - a : a);
+  return float(sign_as_one(double(x)) * pi_hi + copy_sign(a, double(x)));  // π − a for x < 0
 }
 
 }  // namespace hamilton::math
