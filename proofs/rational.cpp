@@ -30,3 +30,13 @@ static_assert(double(rational(1, 4)) == 0.25 && float(rational(-3, 2)) == -1.5f,
 using hamilton::field_scalar, hamilton::real_field_scalar, hamilton::ring_scalar;
 static_assert(ring_scalar<rational> && field_scalar<rational> && !real_field_scalar<rational>, "rational is a field, not a real field");
 }  // namespace
+
+namespace {
+// Exact whenever the result fits: no intermediate may overflow where the result does not
+constexpr std::int64_t big = (std::int64_t(1) << 62) + 1;  // odd, not a multiple of 3
+static_assert(rational(big, 6) + rational(big, 6) == rational(big, 3), "a sum whose intermediate exceeds 64 bits");
+static_assert(rational(min) / rational(min) == 1 && rational(2) / rational(min) == rational(-1, std::int64_t(1) << 62),
+              "dividing by INT64_MIN where the quotient fits");
+static_assert(rational(min) - rational(min) == 0 && rational(min + 1) - rational(1) == rational(min), "differences at the edge");
+static_assert(rational(min, 2) * 2 == rational(min), "INT64_MIN as a product");
+}  // namespace

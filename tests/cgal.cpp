@@ -258,11 +258,11 @@ TEST_CASE("rational comparisons == CGAL::Exact_rational comparisons on full 64-b
   });
 }
 
-TEST_CASE("rational + - * / == CGAL::Exact_rational or call the handler, on full 64-bit inputs") {
-  // Sound on every input: a result without a handler call is the exact one, and an exact result
-  // that does not fit in 64 bits always calls the handler. For * the check is also complete:
-  // a result that fits never calls it (its numerator and denominator are exactly the products
-  // that are checked). + and / may call it for a result that fits, when an intermediate does not.
+TEST_CASE("rational + - * / == CGAL::Exact_rational when the result fits, else the handler runs, on full 64-bit inputs") {
+  // Sound and complete on every input: a result without a handler call is the exact one, an
+  // exact result that does not fit in 64 bits always calls the handler, and one that fits never
+  // does (* and / cancel crosswise, so their factors are the result's; + and - have 128-bit
+  // intermediates on this 64-bit host, where __int128 exists).
   rc::prop("+ - * / against mpq_class, overflow reported", [] {
     const auto [a, b] = *wide_pair();
     const exact_rational x = to_number<exact_rational>(a), y = to_number<exact_rational>(b);
@@ -283,7 +283,7 @@ TEST_CASE("rational + - * / == CGAL::Exact_rational or call the handler, on full
     RC_CLASSIFY(!fits, "overflow");
     if (counter.count() == 0) RC_ASSERT(fits && to_number<exact_rational>(r) == exact);
     if (!fits) RC_ASSERT(counter.count() >= 1);
-    if (operation == 2 && fits) RC_ASSERT(counter.count() == 0);
+    if (fits) RC_ASSERT(counter.count() == 0);
   });
 }
 

@@ -26,20 +26,6 @@ constexpr std::uint64_t gcd(std::uint64_t a, std::uint64_t b) noexcept {
 constexpr std::uint64_t magnitude(std::int64_t n) noexcept {
   return n < 0 ? std::uint64_t(0) - std::uint64_t(n) : std::uint64_t(n);
 }
-constexpr std::int64_t checked_add(std::int64_t a, std::int64_t b) noexcept {
-  std::int64_t r{};
-  HAMILTON_EXPECTS(!__builtin_add_overflow(a, b, &r), "rational arithmetic fits in 64 bits");
-  return r;
-}
-constexpr std::int64_t checked_mul(std::int64_t a, std::int64_t b) noexcept {
-  std::int64_t r{};
-  HAMILTON_EXPECTS(!__builtin_mul_overflow(a, b, &r), "rational arithmetic fits in 64 bits");
-  return r;
-}
-constexpr std::int64_t checked_neg(std::int64_t a) noexcept {
-  HAMILTON_EXPECTS(a != std::numeric_limits<std::int64_t>::min(), "rational arithmetic fits in 64 bits");
-  return std::int64_t(std::uint64_t(0) - std::uint64_t(a));  // wraps (defined) if the handler returned
-}
 // floor(a / b) and the remainder in [0, b), for b > 0.
 struct floor_division { std::int64_t quotient, remainder; };
 constexpr floor_division floor_divide(std::int64_t a, std::int64_t b) noexcept {
@@ -68,38 +54,36 @@ class rational {
   constexpr std::int64_t numerator() const noexcept { return numerator_; }
   constexpr std::int64_t denominator() const noexcept { return denominator_; }
 
-  /** The nearest-ish floating-point value, n / d computed in F. */
+  /** n / d computed in F (two roundings at most). */
   template<std::floating_point F>
   constexpr explicit operator F() const noexcept { return F(numerator_) / F(denominator_); }
 
-  // Arithmetic: each result is in lowest terms (Knuth, TAOCP vol. 2, 4.5.1, keeps the
-  // intermediates small by dividing out common factors before multiplying).
+  // Arithmetic: each result is in lowest terms, and exact whenever it fits in 64 bits. Sums use
+  // Knuth's method (TAOCP vol. 2, 4.5.1: divide out gcd(b, d) first) with 128-bit intermediates
+  // where the compiler has them (elsewhere an intermediate overflow is reported as overflow);
+  // products and quotients cancel crosswise first, so their factors are the result's own.
+  // A result that does not fit fails a precondition; 0 is returned if the handler returns.
   friend constexpr rational operator+(rational a) noexcept { return a; }
   friend constexpr rational operator-(rational a) noexcept {
-    return raw(detail::checked_neg(a.numerator_), a.denominator_);
+    return from_magnitudes(a.numerator_ > 0, detail::magnitude(a.numerator_), std::uint64_t(a.denominator_));
   }
-  friend constexpr rational operator+(rational a, rational b) noexcept {
-    const std::int64_t g = std::int64_t(detail::gcd(std::uint64_t(a.denominator_), std::uint64_t(b.denominator_)));
-    const std::int64_t t = detail::checked_add(detail::checked_mul(a.numerator_, b.denominator_ / g),
-                                               detail::checked_mul(b.numerator_, a.denominator_ / g));
-    const std::int64_t g2 = std::int64_t(detail::gcd(detail::magnitude(t), std::uint64_t(g)));
-    return raw(t / g2, detail::checked_mul(a.denominator_ / g, b.denominator_ / g2));
-  }
-  friend constexpr rational operator-(rational a, rational b) noexcept { return a + -b; }
+  friend constexpr rational operator+(rational a, rational b) noexcept { return sum(a, b, false); }
+  friend constexpr rational operator-(rational a, rational b) noexcept { return sum(a, b, true); }
   friend constexpr rational operator*(rational a, rational b) noexcept {
-    const std::int64_t g1 = gcd_with(a.numerator_, b.denominator_);
-    const std::int64_t g2 = gcd_with(b.numerator_, a.denominator_);
-    return raw(detail::checked_mul(a.numerator_ / g1, b.numerator_ / g2),
-               detail::checked_mul(a.denominator_ / g2, b.denominator_ / g1));
+    const std::uint64_t an = detail::magnitude(a.numerator_), bn = detail::magnitude(b.numerator_);
+    const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
+    const std::uint64_t g1 = nonzero_gcd(an, bd), g2 = nonzero_gcd(bn, ad);
+    return product((a.numerator_ < 0) != (b.numerator_ < 0), an / g1, bn / g2, ad / g2, bd / g1);
   }
   /** a / b. Precondition: b != 0. */
   friend constexpr rational operator/(rational a, rational b) noexcept {
     HAMILTON_EXPECTS(b.numerator_ != 0, "the divisor is not zero");
     if (b.numerator_ == 0) return rational{};
-    const bool negative = b.numerator_ < 0;
-    const rational reciprocal = raw(negative ? detail::checked_neg(b.denominator_) : b.denominator_,
-                                    negative ? detail::checked_neg(b.numerator_) : b.numerator_);
-    return a * reciprocal;
+    // (an/ad) / (bn/bd) = (an bd) / (ad bn), cancelling gcd(an, bn) and gcd(ad, bd).
+    const std::uint64_t an = detail::magnitude(a.numerator_), bn = detail::magnitude(b.numerator_);
+    const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
+    const std::uint64_t g1 = nonzero_gcd(an, bn), g2 = nonzero_gcd(ad, bd);
+    return product((a.numerator_ < 0) != (b.numerator_ < 0), an / g1, bd / g2, ad / g2, bn / g1);
   }
   constexpr rational& operator+=(rational b) noexcept { return *this = *this + b; }
   constexpr rational& operator-=(rational b) noexcept { return *this = *this - b; }
@@ -139,28 +123,66 @@ class rational {
     }
     return std::int64_t(n);
   }
-  static constexpr std::int64_t gcd_with(std::int64_t n, std::int64_t d) noexcept {
-    const std::uint64_t g = detail::gcd(detail::magnitude(n), std::uint64_t(d));
-    return g == 0 ? 1 : std::int64_t(g);
+  static constexpr std::uint64_t nonzero_gcd(std::uint64_t a, std::uint64_t b) noexcept {
+    const std::uint64_t g = detail::gcd(a, b);
+    return g == 0 ? 1 : g;
   }
-  // n/d already in lowest terms, d > 0 (or the handler returned; the value is then defined).
-  static constexpr rational raw(std::int64_t n, std::int64_t d) noexcept {
+  // ±n/d from magnitudes already in lowest terms, d > 0; 0 if it does not fit.
+  static constexpr rational from_magnitudes(bool negative, std::uint64_t n, std::uint64_t d) noexcept {
+    constexpr std::uint64_t max = std::uint64_t(std::numeric_limits<std::int64_t>::max());
+    const bool fits = d <= max && n <= max + (negative ? 1 : 0);
+    HAMILTON_EXPECTS(fits, "rational arithmetic fits in 64 bits");
+    if (!fits) return rational{};
     rational r;
-    r.numerator_ = n;
-    r.denominator_ = d;
+    r.numerator_ = negative ? std::int64_t(std::uint64_t(0) - n) : std::int64_t(n);  // modular: defined
+    r.denominator_ = std::int64_t(d);
     return r;
+  }
+  // ±(n1 n2)/(d1 d2), the factors already cancelled crosswise.
+  static constexpr rational product(bool negative, std::uint64_t n1, std::uint64_t n2, std::uint64_t d1,
+                                    std::uint64_t d2) noexcept {
+    std::uint64_t n{}, d{};
+    const bool overflow = __builtin_mul_overflow(n1, n2, &n) || __builtin_mul_overflow(d1, d2, &d);
+    HAMILTON_EXPECTS(!overflow, "rational arithmetic fits in 64 bits");
+    if (overflow) return rational{};
+    return from_magnitudes(negative && n != 0, n, d);
+  }
+  // a ± b: t = an (bd/g) ± bn (ad/g) with g = gcd(ad, bd), then g2 = gcd(t, g) and the result
+  // (t/g2) / ((ad/g)(bd/g2)) is in lowest terms (Knuth).
+  static constexpr rational sum(rational a, rational b, bool subtract) noexcept {
+    const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
+    const std::uint64_t g = detail::gcd(ad, bd);
+#if defined(__SIZEOF_INT128__)
+    __extension__ typedef __int128 wide;
+    __extension__ typedef unsigned __int128 wide_magnitude;
+    const wide x = wide(a.numerator_) * wide(bd / g), y = wide(b.numerator_) * wide(ad / g);
+    const wide t = subtract ? x - y : x + y;  // |t| < 2^127: each product is below 2^126
+    const wide_magnitude m = t < 0 ? wide_magnitude(-t) : wide_magnitude(t);
+    const std::uint64_t g2 = nonzero_gcd(std::uint64_t(m % g), g);
+    const wide_magnitude n = m / g2, d = wide_magnitude(ad / g) * wide_magnitude(bd / g2);
+    constexpr wide_magnitude max = wide_magnitude(~std::uint64_t(0));
+    const bool fits = n <= max && d <= max;
+    HAMILTON_EXPECTS(fits, "rational arithmetic fits in 64 bits");
+    if (!fits) return rational{};
+    return from_magnitudes(t < 0, std::uint64_t(n), std::uint64_t(d));
+#else
+    std::int64_t x{}, y{}, t{}, d{};
+    bool overflow = __builtin_mul_overflow(a.numerator_, std::int64_t(bd / g), &x) ||
+                    __builtin_mul_overflow(b.numerator_, std::int64_t(ad / g), &y) ||
+                    (subtract ? __builtin_sub_overflow(x, y, &t) : __builtin_add_overflow(x, y, &t));
+    const std::uint64_t g2 = overflow ? 1 : nonzero_gcd(detail::magnitude(t), g);
+    overflow = overflow || __builtin_mul_overflow(std::int64_t(ad / g), std::int64_t(bd / g2), &d);
+    HAMILTON_EXPECTS(!overflow, "rational arithmetic fits in 64 bits");
+    if (overflow) return rational{};
+    return from_magnitudes(t < 0, detail::magnitude(t) / g2, std::uint64_t(d));
+#endif
   }
   static constexpr rational reduce(std::int64_t n, std::int64_t d) noexcept {
     HAMILTON_EXPECTS(d != 0, "the denominator is not zero");
     if (d == 0) return rational{};
-    const bool negative = (n < 0) != (d < 0);
-    std::uint64_t un = detail::magnitude(n), ud = detail::magnitude(d);
+    const std::uint64_t un = detail::magnitude(n), ud = detail::magnitude(d);
     const std::uint64_t g = detail::gcd(un, ud);
-    un /= g;
-    ud /= g;
-    constexpr std::uint64_t max = std::uint64_t(std::numeric_limits<std::int64_t>::max());
-    HAMILTON_EXPECTS(ud <= max && un <= max + (negative ? 1 : 0), "rational arithmetic fits in 64 bits");
-    return raw(negative ? std::int64_t(std::uint64_t(0) - un) : std::int64_t(un), std::int64_t(ud));
+    return from_magnitudes((n < 0) != (d < 0) && n != 0, un / g, ud / g);
   }
 };
 
