@@ -120,11 +120,11 @@ void add_sincos(const std::string& label, std::shared_ptr<const inputs<F>> in, O
 }
 
 template<class F> void register_all() {
-  constexpr double pi = 3.141592653589793;
+  [[maybe_unused]] constexpr double pi = 3.141592653589793;
   unsigned seed = sizeof(F) == 8 ? 1000 : 2000;
   auto uniform = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, false, ++seed); };
-  auto uniform_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, true, ++seed); };
-  auto exponents = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, false, ++seed); };
+  [[maybe_unused]] auto uniform_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, true, ++seed); };
+  [[maybe_unused]] auto exponents = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, false, ++seed); };
 
   add_unary<F>("sqrt [0, 1e6]", uniform(0, 1e6), [](F x) { return hm::sqrt(x); }, [](F x) { return std::sqrt(x); });
 #ifdef HAVE_HYPOT
