@@ -1,0 +1,248 @@
+// hamilton/math/trig.hpp: sin, cos, tan and sincos for float and double, within 1 ulp, constexpr,
+// the same algorithm (and bits) at compile time and at run time. Layer 3: standard headers and
+// math/detail only.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "detail/fp.hpp"
+#include "detail/trig_reduce.hpp"
+
+namespace hamilton::math {
+
+/** sin x and cos x of one argument, as returned by sincos. */
+template<class F> struct sincos_result {
+  F sin;
+  F cos;
+};
+
+namespace detail {
+
+// Double kernels on [−π/4, π/4] for x + y, |y| <= ulp(x) ------------------------------------
+
+// Minimax coefficients from fdlibm's k_sin.c, k_cos.c and k_tan.c (Sun Microsystems, 1993):
+// |sin x/x − (1 + s1·x² + … + s6·x^12)| < 2^-58, |cos x − (1 − x²/2 + c1·x^4 + … + c6·x^14)| < 2^-58,
+// |tan x/x − (1 + t0·x² + … + t12·x^26)| < 2^-59.2 on [0, 0.6744].
+inline constexpr double s1 = -0x1.5555555555549p-3, s2 = 0x1.111111110f8a6p-7, s3 = -0x1.a01a019c161d5p-13,
+                        s4 = 0x1.71de357b1fe7dp-19, s5 = -0x1.ae5e68a2b9cebp-26, s6 = 0x1.5d93a5acfd57cp-33;
+inline constexpr double c1 = 0x1.555555555554cp-5, c2 = -0x1.6c16c16c15177p-10, c3 = 0x1.a01a019cb1590p-16,
+                        c4 = -0x1.27e4f809c52adp-22, c5 = 0x1.1ee9ebdb4b1c4p-29, c6 = -0x1.8fae9be8838d4p-37;
+inline constexpr double t0 = 0x1.5555555555563p-2, t1 = 0x1.111111110fe7ap-3, t2 = 0x1.ba1ba1bb341fep-5,
+                        t3 = 0x1.664f48406d637p-6, t4 = 0x1.226e3e96e8493p-7, t5 = 0x1.d6d22c9560328p-9,
+                        t6 = 0x1.7dbc8fee08315p-10, t7 = 0x1.344d8f2f26501p-11, t8 = 0x1.026f71a8d1068p-12,
+                        t9 = 0x1.47e88a03792a6p-14, t10 = 0x1.2b80f32f0a7e9p-14, t11 = -0x1.375cbdb605373p-16,
+                        t12 = 0x1.b2a7074bf7ad4p-16;
+
+/** sin(x + y) ≈ x + s1·x³ + x^5·p(x²) + y·(1 − x²/2), the small terms summed first, then added to x. */
+constexpr double sin_kernel(double x, double y) noexcept {
+  const double z = x * x, w = z * z, v = z * x;
+  const double p = (s2 + z * s3) + w * ((s4 + z * s5) + w * s6);
+  return x - ((z * (0.5 * y - v * p) - y) - v * s1);
+}
+
+/** cos(x + y) ≈ 1 − x²/2 + x^4·q(x²) − x·y; the rounding error of u = 1 − x²/2 is recovered
+ *  exactly as (1 − u) − x²/2 and added back with the small terms. */
+constexpr double cos_kernel(double x, double y) noexcept {
+  const double z = x * x, w = z * z, hz = 0.5 * z, u = 1.0 - hz;
+  const double q = (c1 + z * c2) + w * ((c3 + z * c4) + w * (c5 + z * c6));
+  return u + (((1.0 - u) - hz) + (w * q - x * y));
+}
+
+/** tan(x + y), or −1/tan(x + y) when `cotangent`: x + t0·x³ + x^5·t(x²) (odd and even powers of
+ *  x^4 summed apart, as fdlibm), with x³ = h³ + (x³ − h³) for h the top 17 bits of x, so that the
+ *  large term t0·h³ is rounded once and added to x exactly (fast_two_sum). For |x| > 0.6744,
+ *  tan(π/4 − d) = 1 − 2·(tan d − tan²d/(1 + tan d)) with d = π/4 − |x| (fdlibm's method); the
+ *  cotangent −1/w is refined by the exact residual 1 + a·w (Dekker product). */
+constexpr double tan_kernel(double x, double y, bool cotangent) noexcept {
+  constexpr double pio4_hi = 0x1.921fb54442d18p-1, pio4_lo = 0x1.1a62633145c07p-55;
+  const bool near_pio4 = abs(x) >= 0x1.59428p-1, negative = sign_bit(x);
+  if (near_pio4) {
+    const two_term<double> d = fast_two_sum(pio4_hi - abs(x), pio4_lo - (negative ? -y : y));
+    x = d.hi;
+    y = d.lo;
+  }
+  const double z = x * x, w = z * z, v = z * x;
+  const double odd = t1 + w * (t3 + w * (t5 + w * (t7 + w * (t9 + w * t11))));
+  const double even = z * (t2 + w * (t4 + w * (t6 + w * (t8 + w * (t10 + w * t12)))));
+  const double c = 0x1p36 * x + x, h = c - (c - x), h3 = h * h * h;  // h: 17 bits, so h³ is exact
+  const two_term<double> lead = fast_two_sum(x, t0 * h3);
+  const double rest = lead.lo + ((y + z * (v * (odd + even) + y)) + t0 * ((x - h) * (z + h * (x + h))));
+  const double t = lead.hi + rest;  // tan(x + y) = lead.hi + rest
+  if (near_pio4) {
+    const double s = cotangent ? -1.0 : 1.0, result = s - 2.0 * (lead.hi - (t * t / (t + s) - rest));
+    return negative ? -result : result;
+  }
+  if (!cotangent) return t;
+  // −1/(t + e), e = rest − (t − lead.hi) the part that t lost: a = −1/t, then a·(1 + ε)
+  const double a = -1.0 / t;
+  const two_term<double> at = two_product(a, t);
+  return a + a * (((1.0 + at.hi) + at.lo) + a * (rest - (t - lead.hi)));
+}
+
+// Float kernels, evaluated in double on [−π/4, π/4] ---------------------------------------
+
+// Minimax for the relative error on [0, π/4] (Remez exchange, computed with mpmath for hamilton):
+// |sin x/x − (1 + x²·fs(x²))| < 2^-37.5, |cos x − (1 + x²·fc(x²))| < 2^-43.6.
+inline constexpr double fs0 = -0x1.5555554c70e6fp-3, fs1 = 0x1.11110869b6af5p-7, fs2 = -0x1.a00f7e9ec8bc2p-13,
+                        fs3 = 0x1.6cd1d1a4ec2c4p-19;
+inline constexpr double fc0 = -0x1.ffffffffe9880p-2, fc1 = 0x1.55555545c374ep-5, fc2 = -0x1.6c16b347a1b7cp-10,
+                        fc3 = 0x1.a00eb91978f45p-16, fc4 = -0x1.23c963394660fp-22;
+
+constexpr double sin_kernel_float(double x) noexcept {
+  const double z = x * x, w = z * z;
+  return x + x * z * ((fs0 + z * fs1) + w * (fs2 + z * fs3));
+}
+constexpr double cos_kernel_float(double x) noexcept {
+  const double z = x * x, w = z * z;
+  return 1.0 + z * ((fc0 + z * fc1) + w * ((fc2 + z * fc3) + w * fc4));
+}
+
+// Quadrants ------------------------------------------------------------------------------------
+
+/** sin(r + q·π/2) = ±sin r or ±cos r, one kernel, the sign bit `sign` flipped in too; cos x is
+ *  this with q + 1. For float, the kernel's value unsigned and the sign bit to flip after rounding. */
+constexpr double sine_in_quadrant(const reduced_angle& r, std::uint32_t q, std::uint64_t sign) noexcept {
+  const double v = (q & 1u) != 0 ? cos_kernel(r.hi, r.lo) : sin_kernel(r.hi, r.lo);
+  return from_bits<double>(to_bits(v) ^ (std::uint64_t(q & 2u) << 62) ^ sign);
+}
+constexpr double sine_in_quadrant_float(double r, std::uint32_t q, std::uint32_t& sign) noexcept {
+  sign ^= std::uint32_t(q & 2u) << 30;
+  return (q & 1u) != 0 ? cos_kernel_float(r) : sin_kernel_float(r);
+}
+
+/** Both at once without branches: the same bits as sine_in_quadrant with q and q + 1, the sign
+ *  bit `sign` flipped into the sine. */
+constexpr sincos_result<double> place_in_quadrant(double sin_r, double cos_r, std::uint32_t q, std::uint64_t sign) noexcept {
+  const std::uint64_t s = to_bits(sin_r), c = to_bits(cos_r), odd = std::uint64_t(0) - (q & 1u);
+  const std::uint64_t sin_sign = std::uint64_t(q & 2u) << 62, cos_sign = std::uint64_t((q + 1u) & 2u) << 62;
+  return {from_bits<double>(((s & ~odd) | (c & odd)) ^ sin_sign ^ sign), from_bits<double>(((c & ~odd) | (s & odd)) ^ cos_sign)};
+}
+
+/** The result for ±inf (a quiet NaN, as in C's Annex F) and for a NaN (itself, quieted), in bits:
+ *  constant evaluation refuses arithmetic that makes a NaN. */
+template<class F> constexpr F not_finite(F x) noexcept {
+  constexpr bits_t<F> quiet = bits_t<F>(1) << (ieee<F>::mantissa_bits - 1);
+  return is_nan(x) ? from_bits<F>(to_bits(x) | quiet) : std::numeric_limits<F>::quiet_NaN();
+}
+
+constexpr double flip_sign(double v, std::uint64_t sign) noexcept { return from_bits<double>(to_bits(v) ^ sign); }
+constexpr float flip_sign(float v, std::uint32_t sign) noexcept { return from_bits<float>(to_bits(v) ^ sign); }
+
+// Below these |x| < π/4 needs no reduction (n would be 0): the kernels take x as it is.
+inline constexpr double pio4_below = 0x1.921fb54442d18p-1;
+inline constexpr double pio4_below_float = 0x1.921fb4p-1;
+
+constexpr reduced_angle reduce(double ax) noexcept {  // finite ax >= 0
+  return ax < medium_limit ? reduce_medium(ax) : reduce_huge(ax);
+}
+
+constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {  // finite ax >= 0
+  if (ax < medium_limit_float) return reduce_float(ax, quadrant);
+  const reduced_angle r = reduce_huge(ax);
+  quadrant = r.quadrant;
+  return r.hi + r.lo;
+}
+
+}  // namespace detail
+
+// double ---------------------------------------------------------------------------------------
+
+/** sin x and cos x from one argument reduction, the same bits as sin(x) and cos(x).
+ *  x = n·π/2 + r (Cody–Waite, or Payne–Hanek for |x| >= 2^20·π/2), r as a double-double; fdlibm's
+ *  minimax kernels for sin r and cos r, placed by n mod 4. sincos(±0) = {±0, 1}; ±inf and NaN
+ *  give NaN. Example: `auto [s, c] = sincos(0.5);` */
+constexpr sincos_result<double> sincos(double x) noexcept {
+  if (detail::abs(x) < detail::pio4_below) return {detail::sin_kernel(x, 0.0), detail::cos_kernel(x, 0.0)};
+  if (!detail::is_finite(x)) return {detail::not_finite(x), detail::not_finite(x)};
+  const detail::reduced_angle r = detail::reduce(detail::abs(x));
+  return detail::place_in_quadrant(detail::sin_kernel(r.hi, r.lo), detail::cos_kernel(r.hi, r.lo), r.quadrant,
+                                   detail::to_bits(x) & detail::sign_mask<double>);
+}
+
+/** sin x, within 1 ulp, the same bits as sincos(x).sin but with one kernel. sin(±0) = ±0,
+ *  sin(±inf) = NaN. Example: `sin(1.0)`. */
+constexpr double sin(double x) noexcept {
+  if (detail::abs(x) < detail::pio4_below) return detail::sin_kernel(x, 0.0);
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  const detail::reduced_angle r = detail::reduce(detail::abs(x));
+  return detail::sine_in_quadrant(r, r.quadrant, detail::to_bits(x) & detail::sign_mask<double>);
+}
+
+/** cos x, within 1 ulp, the same bits as sincos(x).cos: sin(r + (n + 1)·π/2). cos(±0) = 1,
+ *  cos(±inf) = NaN. Example: `cos(1.0)`. */
+constexpr double cos(double x) noexcept {
+  if (detail::abs(x) < detail::pio4_below) return detail::cos_kernel(x, 0.0);
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  const detail::reduced_angle r = detail::reduce(detail::abs(x));
+  return detail::sine_in_quadrant(r, r.quadrant + 1u, 0);
+}
+
+/** tan x, within 1 ulp: x = n·π/2 + r as for sincos, then tan r (n even) or −1/tan r (n odd) by
+ *  a kernel with fdlibm's coefficients, finite near odd multiples of π/2. tan(±0) = ±0,
+ *  tan(±inf) = NaN. Example: `tan(1.0)`. */
+constexpr double tan(double x) noexcept {
+  const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
+  if (detail::abs(x) < detail::pio4_below) return detail::flip_sign(detail::tan_kernel(detail::abs(x), 0.0, false), sign);
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  const detail::reduced_angle r = detail::reduce(detail::abs(x));
+  return detail::flip_sign(detail::tan_kernel(r.hi, r.lo, (r.quadrant & 1u) != 0), sign);
+}
+
+// float ----------------------------------------------------------------------------------------
+
+/** sin x and cos x of a float, the same bits as sin(x) and cos(x): reduced in double (Cody–Waite
+ *  below 2^28, else Payne–Hanek), minimax polynomials of degree 9 and 10 in double, rounded once.
+ *  sincos(±0) = {±0, 1}; ±inf and NaN give NaN. */
+constexpr sincos_result<float> sincos(float x) noexcept {
+  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
+  const double ax = double(detail::abs(x));
+  if (ax < detail::pio4_below_float)
+    return {detail::flip_sign(float(detail::sin_kernel_float(ax)), sign), float(detail::cos_kernel_float(ax))};
+  if (!detail::is_finite(x)) return {detail::not_finite(x), detail::not_finite(x)};
+  std::uint32_t q = 0;
+  const double r = detail::reduce_for_float(ax, q);
+  const sincos_result<double> v = detail::place_in_quadrant(detail::sin_kernel_float(r), detail::cos_kernel_float(r), q, 0);
+  return {detail::flip_sign(float(v.sin), sign), float(v.cos)};
+}
+
+/** sin x of a float, within 1 ulp, the same bits as sincos(x).sin. sin(±0) = ±0, sin(±inf) = NaN. */
+constexpr float sin(float x) noexcept {
+  std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
+  const double ax = double(detail::abs(x));
+  if (ax < detail::pio4_below_float) return detail::flip_sign(float(detail::sin_kernel_float(ax)), sign);
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  std::uint32_t q = 0;
+  const double r = detail::reduce_for_float(ax, q);
+  const float v = float(detail::sine_in_quadrant_float(r, q, sign));
+  return detail::flip_sign(v, sign);
+}
+
+/** cos x of a float, within 1 ulp, the same bits as sincos(x).cos. cos(±0) = 1, cos(±inf) = NaN. */
+constexpr float cos(float x) noexcept {
+  const double ax = double(detail::abs(x));
+  if (ax < detail::pio4_below_float) return float(detail::cos_kernel_float(ax));
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  std::uint32_t q = 0;
+  const double r = detail::reduce_for_float(ax, q);
+  std::uint32_t sign = 0;
+  const float v = float(detail::sine_in_quadrant_float(r, q + 1u, sign));
+  return detail::flip_sign(v, sign);
+}
+
+/** tan x of a float, within 1 ulp: sin r / cos r (n even) or −cos r / sin r (n odd) in double
+ *  with the float kernels, rounded once. tan(±0) = ±0, tan(±inf) = NaN. */
+constexpr float tan(float x) noexcept {
+  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
+  const double ax = double(detail::abs(x));
+  if (ax < detail::pio4_below_float)
+    return detail::flip_sign(float(detail::sin_kernel_float(ax) / detail::cos_kernel_float(ax)), sign);
+  if (!detail::is_finite(x)) return detail::not_finite(x);
+  std::uint32_t q = 0;
+  const double r = detail::reduce_for_float(ax, q);
+  const double s = detail::sin_kernel_float(r), c = detail::cos_kernel_float(r);
+  const double t = (q & 1u) != 0 ? -c / s : s / c;
+  return detail::flip_sign(float(t), sign);
+}
+
+}  // namespace hamilton::math
