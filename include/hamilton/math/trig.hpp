@@ -34,19 +34,31 @@ inline constexpr double t0 = 0x1.5555555555563p-2, t1 = 0x1.111111110fe7ap-3, t2
                         t9 = 0x1.47e88a03792a6p-14, t10 = 0x1.2b80f32f0a7e9p-14, t11 = -0x1.375cbdb605373p-16,
                         t12 = 0x1.b2a7074bf7ad4p-16;
 
-/** sin(x + y) ≈ x + s1·x³ + x^5·p(x²) + y·(1 − x²/2), the small terms summed first, then added to x. */
-constexpr double sin_kernel(double x, double y) noexcept {
-  const double z = x * x, w = z * z, v = z * x;
-  const double p = (s2 + z * s3) + w * ((s4 + z * s5) + w * s6);
-  return x - ((z * (0.5 * y - v * p) - y) - v * s1);
+// s1 = s1_hi + s1_lo with 17 bits in s1_hi, so that s1_hi·h³ is exact for h of 12 bits
+inline constexpr double s1_hi = -0x1.5555p-3, s1_lo = -0x1.555555524p-21;
+
+/** The top 12 bits of x (Veltkamp's split), so that h² and h³ are exact. */
+constexpr double top_12_bits(double x) noexcept {
+  const double c = 0x1p41 * x + x;
+  return c - (c - x);
 }
 
-/** cos(x + y) ≈ 1 − x²/2 + x^4·q(x²) − x·y; the rounding error of u = 1 − x²/2 is recovered
- *  exactly as (1 − u) − x²/2 and added back with the small terms. */
+/** sin(x + y) ≈ x + s1·x³ + x^5·p(x²) + y·(1 − x²/2) for |x| <= π/4 + ε, x ≠ −0. The large term
+ *  s1·x³ = s1_hi·h³ + (s1_hi·(x³ − h³) + s1_lo·x³) with h = top_12_bits(x): its first part is
+ *  exact and added to x with its rounding error kept (fast_two_sum); the rest is small. */
+constexpr double sin_kernel(double x, double y) noexcept {
+  const double z = x * x, w = z * z, v = z * x, h = top_12_bits(x), l = x - h;
+  const double p = (s2 + z * s3) + w * ((s4 + z * s5) + w * s6);
+  const two_term<double> lead = fast_two_sum(x, s1_hi * (h * h * h));
+  return lead.hi + (lead.lo + ((s1_hi * (l * (z + h * (x + h))) + s1_lo * v) + (z * (v * p - 0.5 * y) + y)));
+}
+
+/** cos(x + y) ≈ 1 − x²/2 + x^4·q(x²) − x·y: x²/2 = h²/2 + (x − h)(x + h)/2 with h = top_12_bits(x),
+ *  h²/2 exact; the rounding error of u = 1 − h²/2 is recovered exactly as (1 − u) − h²/2. */
 constexpr double cos_kernel(double x, double y) noexcept {
-  const double z = x * x, w = z * z, hz = 0.5 * z, u = 1.0 - hz;
+  const double z = x * x, w = z * z, h = top_12_bits(x), hh = 0.5 * (h * h), u = 1.0 - hh;
   const double q = (c1 + z * c2) + w * ((c3 + z * c4) + w * (c5 + z * c6));
-  return u + (((1.0 - u) - hz) + (w * q - x * y));
+  return u + (((1.0 - u) - hh) + ((w * q - x * y) - 0.5 * ((x - h) * (x + h))));
 }
 
 /** tan(x + y), or −1/tan(x + y) when `cotangent`: x + t0·x³ + x^5·t(x²) (odd and even powers of
@@ -153,28 +165,32 @@ constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {
  *  minimax kernels for sin r and cos r, placed by n mod 4. sincos(±0) = {±0, 1}; ±inf and NaN
  *  give NaN. Example: `auto [s, c] = sincos(0.5);` */
 constexpr sincos_result<double> sincos(double x) noexcept {
-  if (detail::abs(x) < detail::pio4_below) return {detail::sin_kernel(x, 0.0), detail::cos_kernel(x, 0.0)};
+  const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
+  const double ax = detail::abs(x);
+  if (ax < detail::pio4_below) return {detail::flip_sign(detail::sin_kernel(ax, 0.0), sign), detail::cos_kernel(ax, 0.0)};
   if (!detail::is_finite(x)) return {detail::not_finite(x), detail::not_finite(x)};
-  const detail::reduced_angle r = detail::reduce(detail::abs(x));
-  return detail::place_in_quadrant(detail::sin_kernel(r.hi, r.lo), detail::cos_kernel(r.hi, r.lo), r.quadrant,
-                                   detail::to_bits(x) & detail::sign_mask<double>);
+  const detail::reduced_angle r = detail::reduce(ax);
+  return detail::place_in_quadrant(detail::sin_kernel(r.hi, r.lo), detail::cos_kernel(r.hi, r.lo), r.quadrant, sign);
 }
 
 /** sin x, within 1 ulp, the same bits as sincos(x).sin but with one kernel. sin(±0) = ±0,
  *  sin(±inf) = NaN. Example: `sin(1.0)`. */
 constexpr double sin(double x) noexcept {
-  if (detail::abs(x) < detail::pio4_below) return detail::sin_kernel(x, 0.0);
+  const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
+  const double ax = detail::abs(x);
+  if (ax < detail::pio4_below) return detail::flip_sign(detail::sin_kernel(ax, 0.0), sign);
   if (!detail::is_finite(x)) return detail::not_finite(x);
-  const detail::reduced_angle r = detail::reduce(detail::abs(x));
-  return detail::sine_in_quadrant(r, r.quadrant, detail::to_bits(x) & detail::sign_mask<double>);
+  const detail::reduced_angle r = detail::reduce(ax);
+  return detail::sine_in_quadrant(r, r.quadrant, sign);
 }
 
 /** cos x, within 1 ulp, the same bits as sincos(x).cos: sin(r + (n + 1)·π/2). cos(±0) = 1,
  *  cos(±inf) = NaN. Example: `cos(1.0)`. */
 constexpr double cos(double x) noexcept {
-  if (detail::abs(x) < detail::pio4_below) return detail::cos_kernel(x, 0.0);
+  const double ax = detail::abs(x);
+  if (ax < detail::pio4_below) return detail::cos_kernel(ax, 0.0);
   if (!detail::is_finite(x)) return detail::not_finite(x);
-  const detail::reduced_angle r = detail::reduce(detail::abs(x));
+  const detail::reduced_angle r = detail::reduce(ax);
   return detail::sine_in_quadrant(r, r.quadrant + 1u, 0);
 }
 
