@@ -1019,6 +1019,16 @@ void print_report() {
   }
 }
 
+// A row as soon as it is done (a long run shows its progress, and what it has if stopped)
+void print_done(const row_result& r) {
+  const std::string at = r.type == "double" ? show_input<double>(r.total.worst, r.arity) : show_input<float>(r.total.worst, r.arity);
+  std::printf("  done %-7s %-6s %12" PRIu64 " inputs, max %.4f ulp at %s, %.5f%% correctly rounded, specials %zu/%zu, %.1f s\n",
+              r.function.c_str(), r.type.c_str(), r.total.count, truncated(r.worst_ulps_exact), at.c_str(),
+              100.0 * double(r.total.correct) / double(r.total.count), r.specials - r.special_failures.size(), r.specials,
+              r.seconds);
+  std::fflush(stdout);
+}
+
 // The bounds: sqrt correctly rounded, everything else below 1 ulp, specials exact.
 int check_bounds() {
   int broken = 0;
@@ -1091,13 +1101,11 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   for (const double_row& d : double_rows()) {
     run_double_row(d);
-    if (!results.empty() && results.back().function == d.function)
-      std::printf("  done %-7s double %8.1f s\n", d.function.c_str(), results.back().seconds), std::fflush(stdout);
+    if (!results.empty() && results.back().function == d.function) print_done(results.back());
   }
   for (const float_row& d : float_rows()) {
     run_float_row(d);
-    if (!results.empty() && results.back().function == d.function && results.back().type == "float")
-      std::printf("  done %-7s float  %8.1f s\n", d.function.c_str(), results.back().seconds), std::fflush(stdout);
+    if (!results.empty() && results.back().function == d.function && results.back().type == "float") print_done(results.back());
   }
   print_report();
   const int broken = check_bounds();
