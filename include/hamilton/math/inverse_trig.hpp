@@ -99,8 +99,9 @@ constexpr double asin_float_kernel(double s, double z) noexcept {
 }  // namespace detail
 
 /** The arc tangent of x, in [−π/2, π/2], within 1 ulp.
- *  Method: fdlibm's reduction to |u| ≤ 7/16 by atan(c) + atan((t − c)/(1 + ct)), c ∈ {1/2, 1, 3/2, inf},
- *  and an odd degree-23 minimax polynomial. atan(±0) is ±0, atan(±inf) is ±π/2 (rounded), NaN stays. */
+ *  Method: fdlibm's reduction to |u| ≤ 7/16 by atan(c) + atan((t − c)/(1 + ct)),
+ *  c ∈ {1/2, 1, 3/2, inf}, and an odd degree-23 minimax polynomial.
+ *  atan(±0) is ±0, atan(±inf) is ±π/2 (rounded), NaN stays. */
 constexpr double atan(double x) noexcept {
   if (detail::is_nan(x)) return x;  // no arithmetic on a NaN: Clang refuses it in constant evaluation
   const double t = detail::abs(x);
@@ -173,8 +174,8 @@ constexpr float atan2(float y, float x) noexcept {
 /** The arc sine of x, in [−π/2, π/2], within 1 ulp.
  *  Method (fdlibm's e_asin.c): x + x·z·R(z), z = x², for |x| < 1/2; otherwise
  *  π/2 − 2 asin(s), s = √z, z = (1 − |x|)/2, with s = head + c, a 21-bit head and the correction
- *  c = (z − head²)/(s + head), so that π/2 − 2·head is exact. asin(±0) = ±0, asin(±1) = ±π/2 rounded,
- *  |x| > 1 gives NaN, NaN stays. */
+ *  c = (z − head²)/(s + head), so that π/2 − 2·head is exact. asin(±0) = ±0,
+ *  asin(±1) = ±π/2 rounded, |x| > 1 gives NaN, NaN stays. */
 constexpr double asin(double x) noexcept {
   using namespace detail;
   const double ax = abs(x);
@@ -213,7 +214,8 @@ constexpr float asin(float x) noexcept {
 /** The arc cosine of x, in [0, π], within 1 ulp.
  *  Method (fdlibm's e_acos.c): π/2 − (x + x·z·R(z)) for |x| < 1/2; for |x| ≥ 1/2,
  *  2 asin(√z), z = (1 − |x|)/2, as 2(head + c + s·z·R(z)) with s = √z = head + c as in asin
- *  (so acos near 1 keeps its relative accuracy), and π minus that for x < 0. acos(1) = +0, acos(−1) = π rounded, |x| > 1 gives NaN. */
+ *  (so acos near 1 keeps its relative accuracy), and π minus that for x < 0 (near −1, close to π).
+ *  acos(1) = +0, acos(−1) = π rounded, |x| > 1 gives NaN, NaN stays. */
 constexpr double acos(double x) noexcept {
   using namespace detail;
   const double ax = abs(x);
