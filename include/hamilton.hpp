@@ -1,9 +1,12 @@
 // hamilton.hpp: the umbrella header for the core (layers 1-8); adapters are included apart.
 #pragma once
 
+#include "hamilton/axis_angle.hpp"
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"
 #include "hamilton/config.hpp"
+#include "hamilton/interpolation.hpp"
+#include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rational.hpp"

@@ -85,6 +85,18 @@ template<class F> constexpr F round_to_nearest_integer(F x) noexcept {
   return copy_sign(r, x);  // keeps −0 for −0.4
 }
 
+/** The number of representable values from a to b (0 when equal, 1 for neighbours; +0 and −0
+ *  are 0 apart). For measuring errors in ulps; a and b must not be NaN. */
+template<class F> constexpr bits_t<F> ulp_distance(F a, F b) noexcept {
+  // Map the sign-magnitude bits onto an order-preserving unsigned line.
+  const auto ordered = [](F x) {
+    const bits_t<F> b = to_bits(x);
+    return (b & sign_mask<F>) ? sign_mask<F> - (b & ~sign_mask<F>) : sign_mask<F> + b;
+  };
+  const bits_t<F> x = ordered(a), y = ordered(b);
+  return x > y ? x - y : y - x;
+}
+
 // Exact two-term arithmetic without FMA (Dekker 1971; Knuth, TAOCP vol. 2, 4.2.2):
 // a + b = s + e and a · b = p + e exactly, with |e| at most half an ulp of the leading term.
 template<class F> struct two_term { F hi, lo; };

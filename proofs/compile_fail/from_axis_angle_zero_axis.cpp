@@ -1,0 +1,5 @@
+// expect: precondition_failed
+// A rotation needs an axis: from_axis_angle with the zero vector fails constant evaluation.
+#include <hamilton/axis_angle.hpp>
+constexpr auto q = hamilton::from_axis_angle(hamilton::vec3<double>{0.0, 0.0, 0.0}, 1.0);
+int main() {}
