@@ -81,8 +81,10 @@ constexpr double tan_kernel(double x, double y, bool cotangent) noexcept {
   const two_term<double> lead = fast_two_sum(x, t0 * h3);
   const double rest = lead.lo + ((y + z * (v * (odd + even) + y)) + t0 * ((x - h) * (z + h * (x + h))));
   const double t = lead.hi + rest;  // tan(x + y) = lead.hi + rest
-  if (near_pio4) {
-    const double s = cotangent ? -1.0 : 1.0, result = s - 2.0 * (lead.hi - (t * t / (t + s) - rest));
+  if (near_pio4) {  // s − 2·(lead.hi − q), the rounding errors of both subtractions carried
+    const double s = cotangent ? -1.0 : 1.0;
+    const two_term<double> d = two_sum(lead.hi, -(t * t / (t + s) - rest)), e = fast_two_sum(s, -2.0 * d.hi);
+    const double result = e.hi + (e.lo - 2.0 * d.lo);
     return negative ? -result : result;
   }
   if (!cotangent) return t;
@@ -112,18 +114,10 @@ constexpr double cos_kernel_float(double x) noexcept {
 
 // Quadrants ------------------------------------------------------------------------------------
 
-/** sin(r + q·π/2) = ±sin r or ±cos r, one kernel, the sign bit `sign` flipped in too; cos x is
- *  this with q + 1. For float, the kernel's value unsigned and the sign bit to flip after rounding. */
-constexpr double sine_in_quadrant(const reduced_angle& r, std::uint32_t q, std::uint64_t sign) noexcept {
-  const double v = (q & 1u) != 0 ? cos_kernel(r.hi, r.lo) : sin_kernel(r.hi, r.lo);
-  return from_bits<double>(to_bits(v) ^ (std::uint64_t(q & 2u) << 62) ^ sign);
-}
-constexpr double sine_in_quadrant_float(double r, std::uint32_t q, std::uint32_t& sign) noexcept {
-  sign ^= std::uint32_t(q & 2u) << 30;
-  return (q & 1u) != 0 ? cos_kernel_float(r) : sin_kernel_float(r);
-}
+/** The sign bit of sin(r + q·π/2) relative to the kernel's ±sin r or ±cos r (q odd: cos r). */
+template<class B> constexpr B quadrant_sign(std::uint32_t q) noexcept { return B(q & 2u) << (sizeof(B) * 8 - 2); }
 
-/** Both at once without branches: the same bits as sine_in_quadrant with q and q + 1, the sign
+/** sin and cos at once without branches: the same bits as sin and cos with their one kernel; the sign
  *  bit `sign` flipped into the sine. */
 constexpr sincos_result<double> place_in_quadrant(double sin_r, double cos_r, std::uint32_t q, std::uint64_t sign) noexcept {
   const std::uint64_t s = to_bits(sin_r), c = to_bits(cos_r), odd = std::uint64_t(0) - (q & 1u);
@@ -181,7 +175,8 @@ constexpr double sin(double x) noexcept {
   if (ax < detail::pio4_below) return detail::flip_sign(detail::sin_kernel(ax, 0.0), sign);
   if (!detail::is_finite(x)) return detail::not_finite(x);
   const detail::reduced_angle r = detail::reduce(ax);
-  return detail::sine_in_quadrant(r, r.quadrant, sign);
+  const double v = (r.quadrant & 1u) != 0 ? detail::cos_kernel(r.hi, r.lo) : detail::sin_kernel(r.hi, r.lo);
+  return detail::flip_sign(v, detail::quadrant_sign<std::uint64_t>(r.quadrant) ^ sign);
 }
 
 /** cos x, within 1 ulp, the same bits as sincos(x).cos: sin(r + (n + 1)·π/2). cos(±0) = 1,
@@ -191,7 +186,8 @@ constexpr double cos(double x) noexcept {
   if (ax < detail::pio4_below) return detail::cos_kernel(ax, 0.0);
   if (!detail::is_finite(x)) return detail::not_finite(x);
   const detail::reduced_angle r = detail::reduce(ax);
-  return detail::sine_in_quadrant(r, r.quadrant + 1u, 0);
+  const double v = (r.quadrant & 1u) != 0 ? detail::sin_kernel(r.hi, r.lo) : detail::cos_kernel(r.hi, r.lo);
+  return detail::flip_sign(v, detail::quadrant_sign<std::uint64_t>(r.quadrant + 1u));
 }
 
 /** tan x, within 1 ulp: x = n·π/2 + r as for sincos, then tan r (n even) or −1/tan r (n odd) by
@@ -224,14 +220,14 @@ constexpr sincos_result<float> sincos(float x) noexcept {
 
 /** sin x of a float, within 1 ulp, the same bits as sincos(x).sin. sin(±0) = ±0, sin(±inf) = NaN. */
 constexpr float sin(float x) noexcept {
-  std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
+  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
   const double ax = double(detail::abs(x));
   if (ax < detail::pio4_below_float) return detail::flip_sign(float(detail::sin_kernel_float(ax)), sign);
   if (!detail::is_finite(x)) return detail::not_finite(x);
   std::uint32_t q = 0;
   const double r = detail::reduce_for_float(ax, q);
-  const float v = float(detail::sine_in_quadrant_float(r, q, sign));
-  return detail::flip_sign(v, sign);
+  const double v = (q & 1u) != 0 ? detail::cos_kernel_float(r) : detail::sin_kernel_float(r);
+  return detail::flip_sign(float(v), detail::quadrant_sign<std::uint32_t>(q) ^ sign);
 }
 
 /** cos x of a float, within 1 ulp, the same bits as sincos(x).cos. cos(±0) = 1, cos(±inf) = NaN. */
@@ -241,9 +237,8 @@ constexpr float cos(float x) noexcept {
   if (!detail::is_finite(x)) return detail::not_finite(x);
   std::uint32_t q = 0;
   const double r = detail::reduce_for_float(ax, q);
-  std::uint32_t sign = 0;
-  const float v = float(detail::sine_in_quadrant_float(r, q + 1u, sign));
-  return detail::flip_sign(v, sign);
+  const double v = (q & 1u) != 0 ? detail::sin_kernel_float(r) : detail::cos_kernel_float(r);
+  return detail::flip_sign(float(v), detail::quadrant_sign<std::uint32_t>(q + 1u));
 }
 
 /** tan x of a float, within 1 ulp: sin r / cos r (n even) or −cos r / sin r (n odd) in double
