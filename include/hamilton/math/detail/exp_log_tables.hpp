@@ -1,0 +1,121 @@
+// hamilton/math/detail/exp_log_tables.hpp: the two 64-entry tables of exp and log (2^(j/64);
+// short reciprocals 1/c and log c), 2.5 KB of constants. Not public API.
+// Layer 3 detail: standard headers only.
+#pragma once
+
+#include <array>
+
+namespace hamilton::math::detail {
+
+// 2^(j/64) = scale (1 + tail): scale is 2^(j/64) rounded to double, tail the rest relative to it.
+// Computed with mpmath at 400 bits for this header.
+struct exp_entry { double scale, tail; };
+inline constexpr std::array<exp_entry, 64> exp_table{{
+    {0x1.0000000000000p+0, 0x0p+0}, {0x1.02c9a3e778061p+0, -0x1.160139cd8dc5dp-56},
+    {0x1.059b0d3158574p+0, 0x1.cd2523567f613p-55}, {0x1.0874518759bc8p+0, 0x1.0f74e61e6c861p-57},
+    {0x1.0b5586cf9890fp+0, 0x1.79aa65d837b6dp-54}, {0x1.0e3ec32d3d1a2p+0, 0x1.ebe3d702f9cd1p-60},
+    {0x1.11301d0125b51p+0, -0x1.556522a2fbd0ep-54}, {0x1.1429aaea92de0p+0, -0x1.1c923b9d5f416p-54},
+    {0x1.172b83c7d517bp+0, -0x1.01b15eaa59348p-55}, {0x1.1a35beb6fcb75p+0, 0x1.b898c3f1353bfp-55},
+    {0x1.1d4873168b9aap+0, 0x1.aecf73e3a2f60p-54}, {0x1.2063b88628cd6p+0, 0x1.a6f4144a6c38dp-55},
+    {0x1.2387a6e756238p+0, 0x1.68efde3a8a894p-54}, {0x1.26b4565e27cddp+0, 0x1.0472b981fe7f2p-55},
+    {0x1.29e9df51fdee1p+0, 0x1.2f7e16d09ab31p-55}, {0x1.2d285a6e4030bp+0, 0x1.b3782720c0ab4p-55},
+    {0x1.306fe0a31b715p+0, 0x1.34d754db0abb6p-55}, {0x1.33c08b26416ffp+0, 0x1.fdd395dd3f84ap-55},
+    {0x1.371a7373aa9cbp+0, -0x1.24aedcc4b5068p-54}, {0x1.3a7db34e59ff7p+0, -0x1.1d1e83e9436d2p-56},
+    {0x1.3dea64c123422p+0, 0x1.59f48a72a4c6dp-55}, {0x1.4160a21f72e2ap+0, -0x1.8a78f4817895bp-58},
+    {0x1.44e086061892dp+0, 0x1.363ed60c2ac11p-59}, {0x1.486a2b5c13cd0p+0, 0x1.ecce1daa10379p-57},
+    {0x1.4bfdad5362a27p+0, 0x1.690cebb7aafb0p-56}, {0x1.4f9b2769d2ca7p+0, -0x1.f94340071a38ep-55},
+    {0x1.5342b569d4f82p+0, -0x1.8dec6bd0f385fp-56}, {0x1.56f4736b527dap+0, 0x1.3350518fdd78ep-54},
+    {0x1.5ab07dd485429p+0, 0x1.063e1e21c5409p-54}, {0x1.5e76f15ad2148p+0, 0x1.432e62b64c035p-54},
+    {0x1.6247eb03a5585p+0, -0x1.c33c53bef4da8p-55}, {0x1.6623882552225p+0, -0x1.3cedd78565858p-54},
+    {0x1.6a09e667f3bcdp+0, -0x1.3b3efbf5e2228p-54}, {0x1.6dfb23c651a2fp+0, -0x1.367efb86da9eep-57},
+    {0x1.71f75e8ec5f74p+0, -0x1.81f647e5a3ecfp-56}, {0x1.75feb564267c9p+0, -0x1.619321e55e68ap-55},
+    {0x1.7a11473eb0187p+0, -0x1.b32dcb94da51dp-56}, {0x1.7e2f336cf4e62p+0, 0x1.5ebe1abd66c55p-57},
+    {0x1.82589994cce13p+0, -0x1.369b6f13b3734p-54}, {0x1.868d99b4492edp+0, -0x1.4d450d872576ep-54},
+    {0x1.8ace5422aa0dbp+0, 0x1.db72fc1f0eab4p-55}, {0x1.8f1ae99157736p+0, 0x1.bf68359f35f44p-56},
+    {0x1.93737b0cdc5e5p+0, -0x1.da9b88b6c1e29p-58}, {0x1.97d829fde4e50p+0, -0x1.2434322f4f9aap-54},
+    {0x1.9c49182a3f090p+0, 0x1.1affc2b91ce27p-56}, {0x1.a0c667b5de565p+0, -0x1.7c50422622263p-55},
+    {0x1.a5503b23e255dp+0, -0x1.1bbd1d3bcbb15p-54}, {0x1.a9e6b5579fdbfp+0, 0x1.469846e735ab3p-55},
+    {0x1.ae89f995ad3adp+0, 0x1.c1a7792cb3387p-55}, {0x1.b33a2b84f15fbp+0, -0x1.5c3d956dcaebap-58},
+    {0x1.b7f76f2fb5e47p+0, -0x1.8d6f438ad9334p-57}, {0x1.bcc1e904bc1d2p+0, 0x1.4ffd70a5fddcdp-56},
+    {0x1.c199bdd85529cp+0, 0x1.36eae30af0cb3p-56}, {0x1.c67f12e57d14bp+0, 0x1.4e08fd10959acp-55},
+    {0x1.cb720dcef9069p+0, 0x1.76b2c6c921968p-57}, {0x1.d072d4a07897cp+0, -0x1.fad5d3ffffa6fp-55},
+    {0x1.d5818dcfba487p+0, 0x1.4a385a63d07a7p-56}, {0x1.da9e603db3285p+0, 0x1.e5a50d5c192acp-55},
+    {0x1.dfc97337b9b5fp+0, -0x1.2d52107b43e1fp-55}, {0x1.e502ee78b3ff6p+0, 0x1.4b604603a88d3p-56},
+    {0x1.ea4afa2a490dap+0, -0x1.ff7128fd391f0p-55}, {0x1.efa1bee615a27p+0, 0x1.ec3bc41aa2008p-55},
+    {0x1.f50765b6e4540p+0, 0x1.a64a931d185eep-55}, {0x1.fa7c1819e90d8p+0, 0x1.7893b4d91cd9dp-56},
+}};
+
+// Interval j holds the z in [0x1.62p-1, 0x1.62p0) whose bits, less those of 0x1.62p-1, have j in
+// bits 46..51: [a, b) of width 2^-7 below 1 and 2^-6 above; interval 39 is [1 − 2^-8, 1 + 2^-7).
+// inverse is 2/(a + b) rounded to 26 bits (so that z·inverse − 1 is exact in two parts), 1 for
+// interval 39; log_hi + log_lo is −log(inverse) with log_hi on the grid of 2^-42 (so that
+// k·ln2_hi + log_hi is exact). Computed with mpmath at 400 bits for this header.
+struct log_entry { double inverse, log_hi, log_lo; };
+inline constexpr std::array<log_entry, 64> log_table{{
+    {0x1.702e060000000p+0, -0x1.741d881c68000p-2, 0x1.13e435b1160bcp-44},
+    {0x1.6c16c18000000p+0, -0x1.68ac8421c7000p-2, 0x1.7aff86c54869dp-44},
+    {0x1.6816818000000p+0, -0x1.5d5bde3996000p-2, 0x1.a0fae08a432afp-47},
+    {0x1.642c858000000p+0, -0x1.522ae0438a000p-2, -0x1.ebde08164c2d9p-45},
+    {0x1.6058160000000p+0, -0x1.4718dc171c000p-2, -0x1.06c10fb4c14b0p-44},
+    {0x1.5c98828000000p+0, -0x1.3c2526cb33000p-2, -0x1.82d8cb6053b7cp-46},
+    {0x1.58ed230000000p+0, -0x1.314f1e0536000p-2, 0x1.8e29ed3213d48p-45},
+    {0x1.5555558000000p+0, -0x1.269621934e000p-2, 0x1.1b81f1051fb7ap-44},
+    {0x1.51d07e8000000p+0, -0x1.1bf995a9a7000p-2, 0x1.1aeedd75c58f8p-44},
+    {0x1.4e5e0a8000000p+0, -0x1.1178e84a7e000p-2, -0x1.1ef46ce2d093fp-44},
+    {0x1.4afd6a0000000p+0, -0x1.071385f4d6000p-2, 0x1.e763a4e912b2cp-44},
+    {0x1.47ae148000000p+0, -0x1.f991c6eb3c000p-3, 0x1.90d0ccd7cc81fp-44},
+    {0x1.446f868000000p+0, -0x1.e530f10672000p-3, 0x1.fddfc313f4d4dp-44},
+    {0x1.4141418000000p+0, -0x1.d10380b656000p-3, 0x1.8718e75b1e0cep-47},
+    {0x1.3e22cc0000000p+0, -0x1.bd0874c3be000p-3, 0x1.d520459536c0bp-45},
+    {0x1.3b13b10000000p+0, -0x1.a93ed248ae000p-3, 0x1.87b4350574169p-45},
+    {0x1.3813810000000p+0, -0x1.95a5ac5f70000p-3, -0x1.7d118589d0985p-47},
+    {0x1.3521cf8000000p+0, -0x1.823c15051a000p-3, -0x1.e00139a619ca3p-46},
+    {0x1.323e348000000p+0, -0x1.6f0127cf56000p-3, -0x1.575948d31cf4ep-44},
+    {0x1.2f684c0000000p+0, -0x1.5bf407b544000p-3, 0x1.27823eb67ed71p-46},
+    {0x1.2c9fb50000000p+0, -0x1.4913d9433c000p-3, 0x1.540855580f196p-44},
+    {0x1.29e4128000000p+0, -0x1.365fca315a000p-3, 0x1.fd4f2afb97ffep-44},
+    {0x1.27350b8000000p+0, -0x1.23d7126c9c000p-3, -0x1.00cc18fd3dd93p-46},
+    {0x1.2492490000000p+0, -0x1.1178e7227e000p-3, -0x1.1eb78ce2cb29cp-45},
+    {0x1.21fb780000000p+0, -0x1.fe89129dbc000p-4, -0x1.56514d82f752cp-44},
+    {0x1.1f70480000000p+0, -0x1.da72783844000p-4, -0x1.a81401fa7c1dep-46},
+    {0x1.1cf06b0000000p+0, -0x1.b6ac8afad4000p-4, -0x1.b199df50258f4p-44},
+    {0x1.1a7b960000000p+0, -0x1.9335e4d594000p-4, -0x1.3105c3abd3d2fp-45},
+    {0x1.1811810000000p+0, -0x1.700d2f4eac000p-4, -0x1.c004da99c3188p-49},
+    {0x1.15b1e60000000p+0, -0x1.4d31165208000p-4, 0x1.53c2582f4d745p-48},
+    {0x1.135c810000000p+0, -0x1.2aa0492470000p-4, -0x1.7a3e9a8b1c3a9p-44},
+    {0x1.1111110000000p+0, -0x1.08598a59e4000p-4, 0x1.7e7dd7009a581p-46},
+    {0x1.0ecf568000000p+0, -0x1.ccb7357dd8000p-5, -0x1.95ef6ee08ea92p-44},
+    {0x1.0c97150000000p+0, -0x1.894aa1c9f8000p-5, -0x1.9a1928be97676p-44},
+    {0x1.0a68108000000p+0, -0x1.466ae8a2e0000p-5, 0x1.c1bcc75be8111p-45},
+    {0x1.0842108000000p+0, -0x1.0415d81e78000p-5, 0x1.dddcff461c52bp-44},
+    {0x1.0624dd0000000p+0, -0x1.8492470c90000p-6, 0x1.aa8fe325b09afp-45},
+    {0x1.0410410000000p+0, -0x1.0205648930000p-6, -0x1.611ca7c8e8402p-44},
+    {0x1.0204080000000p+0, -0x1.01014f5880000p-7, -0x1.bcda51998afb1p-44},
+    {0x1.0000000000000p+0, 0x0p+0, 0x0p+0},
+    {0x1.f81f820000000p-1, 0x1.fc0a890fc0000p-7, 0x1.f207cf6d3a147p-50},
+    {0x1.f07c1f0000000p-1, 0x1.f829b1e780000p-6, 0x1.980367c7e0a0fp-45},
+    {0x1.e9131a8000000p-1, 0x1.7745938330000p-5, -0x1.17fbc6586803ep-44},
+    {0x1.e1e1e20000000p-1, 0x1.f0a30a0118000p-5, -0x1.d589e8336993cp-45},
+    {0x1.dae6078000000p-1, 0x1.341d78b1bc000p-4, 0x1.1d0cf19837455p-44},
+    {0x1.d41d420000000p-1, 0x1.6f0d272e58000p-4, -0x1.4b3441b665813p-44},
+    {0x1.cd85688000000p-1, 0x1.a926d434ac000p-4, 0x1.5638d8bd22b8fp-44},
+    {0x1.c71c720000000p-1, 0x1.e27074e2b0000p-4, -0x1.a302c2af05591p-45},
+    {0x1.c0e0700000000p-1, 0x1.0d77e8cd08000p-3, 0x1.cb4cd2ee31f2cp-44},
+    {0x1.bacf918000000p-1, 0x1.29552e9200000p-3, -0x1.5b7a5f4474124p-44},
+    {0x1.b4e81b8000000p-1, 0x1.44d2b5e4b8000p-3, -0x1.7062f6135f743p-46},
+    {0x1.af286c0000000p-1, 0x1.5ff3060a7a000p-3, -0x1.8566f183c169cp-44},
+    {0x1.a98ef60000000p-1, 0x1.7ab890410e000p-3, -0x1.bdb8072534a2dp-45},
+    {0x1.a41a418000000p-1, 0x1.9525aa7f46000p-3, -0x1.296217d9f07b1p-44},
+    {0x1.9ec8e98000000p-1, 0x1.af3c94000c000p-3, -0x1.8a9e33fed5211p-52},
+    {0x1.9999998000000p-1, 0x1.c8ff7cf9aa000p-3, -0x1.7784f689f7989p-45},
+    {0x1.948b100000000p-1, 0x1.e27075e2b0000p-3, -0x1.a322c2af02ae7p-44},
+    {0x1.8f9c190000000p-1, 0x1.fb9186b5e4000p-3, -0x1.d56eaab993d31p-47},
+    {0x1.8acb910000000p-1, 0x1.0a324e0f39000p-2, 0x1.c6c7e7ef400cep-47},
+    {0x1.8618618000000p-1, 0x1.1675cacaba000p-2, 0x1.83816731f55d9p-44},
+    {0x1.8181818000000p-1, 0x1.22941fc0f8000p-2, -0x1.a697675eb0962p-44},
+    {0x1.7d05f40000000p-1, 0x1.2e8e2bee12000p-2, -0x1.67a1e99b7212dp-45},
+    {0x1.78a4c80000000p-1, 0x1.3a64c59694000p-2, 0x1.7a79cbcd73b26p-44},
+    {0x1.745d178000000p-1, 0x1.4618bb81c6000p-2, -0x1.3cbaf484dd222p-46},
+}};
+
+}  // namespace hamilton::math::detail
