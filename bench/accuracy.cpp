@@ -56,6 +56,11 @@ template<class F> struct no_sincos { F sin, cos; };
 template<class F> no_sincos<F> ours_sincos(F) { return {}; }
 #endif
 constexpr mpfr_prec_t reference_precision = 128;
+#ifdef __OPTIMIZE__
+constexpr bool optimized_build = true;
+#else
+constexpr bool optimized_build = false;
+#endif
 
 // ---- The two formats
 template<class F> struct format;
@@ -1085,14 +1090,16 @@ int main(int argc, char** argv) {
   }
   if (!mode_given) { usage(); return 2; }
   if (!seed_given) options.random_seed = (std::uint64_t(std::random_device{}()) << 32) | std::random_device{}();
-  options.double_count = count ? count : options.full ? 10'000'000 : 200'000;
-  options.float_pairs = pairs ? pairs : options.full ? (std::uint64_t(1) << 28) : (std::uint64_t(1) << 22);
-  options.float_samples = std::uint64_t(1) << 24;
+  // Sampled mode in an unoptimized (Debug, sanitizer) build: a sixteenth of the inputs
+  const int shrink = optimized_build ? 0 : 4;
+  options.double_count = count ? count : options.full ? 10'000'000 : (200'000 >> shrink);
+  options.float_pairs = pairs ? pairs : options.full ? (std::uint64_t(1) << 28) : (std::uint64_t(1) << (22 - shrink));
+  options.float_samples = std::uint64_t(1) << (24 - shrink);
 
   std::printf("hamilton::math accuracy, %s mode: MPFR %s at %d bits; double: %" PRIu64 " random inputs a function + hard inputs;\n"
               "float: %s; pairs: %" PRIu64 " a function. Threads: %u. Seeds: fixed 0x%016" PRIx64 "%s",
               options.full ? "full" : "sampled", mpfr_get_version(), int(reference_precision), options.double_count,
-              options.full ? "all 2^32 inputs (one-argument functions)" : "2^24 sampled inputs a function",
+              options.full ? "all 2^32 inputs (one-argument functions)" : optimized_build ? "2^24 sampled inputs a function" : "2^20 sampled inputs a function (unoptimized build)",
               options.float_pairs, options.threads, options.fixed_seed, options.full ? "" : ", random ");
   if (!options.full) std::printf("0x%016" PRIx64 " (rerun with --seed 0x%016" PRIx64 ")", options.random_seed, options.random_seed);
   std::printf("\n");
