@@ -5,6 +5,7 @@
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"
 #include "hamilton/config.hpp"
+#include "hamilton/functions.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
