@@ -8,23 +8,10 @@
 // Other options: --count N (double inputs a function), --pairs N (float pairs a function),
 // --threads N (default 2), --only NAME[,NAME...].
 #include <hamilton/math/sqrt.hpp>
-// (until every header has landed: the rows of a missing one are left out)
-#if __has_include(<hamilton/math/hypot.hpp>)
 #include <hamilton/math/hypot.hpp>
-#define HAVE_HYPOT 1
-#endif
-#if __has_include(<hamilton/math/trig.hpp>)
 #include <hamilton/math/trig.hpp>
-#define HAVE_TRIG 1
-#endif
-#if __has_include(<hamilton/math/inverse_trig.hpp>)
 #include <hamilton/math/inverse_trig.hpp>
-#define HAVE_INVERSE_TRIG 1
-#endif
-#if __has_include(<hamilton/math/exp_log.hpp>)
 #include <hamilton/math/exp_log.hpp>
-#define HAVE_EXP_LOG 1
-#endif
 
 #include <mpfr.h>
 
@@ -49,12 +36,6 @@
 namespace {
 
 namespace hm = hamilton::math;
-#ifdef HAVE_TRIG
-template<class F> hm::sincos_result<F> ours_sincos(F x) { return hm::sincos(x); }
-#else
-template<class F> struct no_sincos { F sin, cos; };
-template<class F> no_sincos<F> ours_sincos(F) { return {}; }
-#endif
 constexpr mpfr_prec_t reference_precision = 128;
 #ifdef __OPTIMIZE__
 constexpr bool optimized_build = true;
@@ -370,7 +351,7 @@ void run_double_row(const double_row& d) {
   row.must_round_correctly = d.must_round_correctly;
   check_specials<double>(row, d.specials, d.ours_for_specials, d.cos_specials.empty() ? "" : ".sin");
   if (!d.cos_specials.empty())
-    check_specials<double>(row, d.cos_specials, [](double a, double) { return ours_sincos(a).cos; }, ".cos");
+    check_specials<double>(row, d.cos_specials, [](double a, double) { return hm::sincos(a).cos; }, ".cos");
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   results.push_back(std::move(row));
 }
@@ -398,7 +379,7 @@ std::function<void(input, workspace&, double&, bool&)> binary_measure(double (*o
   };
 }
 // sincos: the worse of its two results; correct when both are.
-[[maybe_unused]] std::function<void(input, workspace&, double&, bool&)> sincos_measure() {
+std::function<void(input, workspace&, double&, bool&)> sincos_measure() {
   return [](input in, workspace& w, double& ulps, bool& ok) {
     mpfr_set_d(w.x, in.a, MPFR_RNDN);
     const int both = mpfr_sin_cos(w.r, w.r2, w.x, MPFR_RNDN);
@@ -406,7 +387,7 @@ std::function<void(input, workspace&, double&, bool&)> binary_measure(double (*o
     auto ternary = [](int t) { return t == 0 ? 0 : t == 1 ? 1 : -1; };
     const double cs = correctly_rounded<double>(w.r, ternary(t_sin), w);
     const double cc = correctly_rounded<double>(w.r2, ternary(t_cos), w);
-    const auto got = ours_sincos(in.a);
+    const auto got = hm::sincos(in.a);
     ulps = std::max(ulp_error(got.sin, w.r, cs, w), ulp_error(got.cos, w.r2, cc, w));
     ok = same_bits(got.sin, cs) && same_bits(got.cos, cc);
   };
@@ -461,7 +442,7 @@ void run_float_row(const float_row& d) {
   auto one = [&](input in, workspace& w, stats& s) {
     const float a = float(in.a), b = float(in.b);
     if (d.is_sincos) {
-      const auto got = ours_sincos(a);
+      const auto got = hm::sincos(a);
       const double rs = std::sin(double(a)), rc = std::cos(double(a));
       double u1, u2;
       bool ok1, ok2;
@@ -528,7 +509,7 @@ void run_float_row(const float_row& d) {
     mpfr_set_flt(w.x, a, MPFR_RNDN);
     mpfr_set_flt(w.y, b, MPFR_RNDN);
     if (d.is_sincos) {
-      const auto got = ours_sincos(a);
+      const auto got = hm::sincos(a);
       int t = mpfr_sin(w.r, w.x, MPFR_RNDN);
       const double e1 = ulp_error(got.sin, w.r, correctly_rounded<float>(w.r, t, w), w);
       t = mpfr_cos(w.r, w.x, MPFR_RNDN);
@@ -541,8 +522,8 @@ void run_float_row(const float_row& d) {
   row.bound = d.bound;
   row.must_round_correctly = d.must_round_correctly;
   if (d.is_sincos) {
-    check_specials<float>(row, d.specials, [](float a, float) { return ours_sincos(a).sin; }, ".sin");
-    check_specials<float>(row, d.cos_specials, [](float a, float) { return ours_sincos(a).cos; }, ".cos");
+    check_specials<float>(row, d.specials, [](float a, float) { return hm::sincos(a).sin; }, ".sin");
+    check_specials<float>(row, d.cos_specials, [](float a, float) { return hm::sincos(a).cos; }, ".cos");
   } else {
     check_specials<float>(row, d.specials, d.ours);
   }
@@ -557,12 +538,12 @@ namespace {
 // ---- Constants and input generators
 constexpr double dbl_max = std::numeric_limits<double>::max();
 constexpr double dbl_min = std::numeric_limits<double>::min();
-[[maybe_unused]] constexpr double dbl_true_min = std::numeric_limits<double>::denorm_min();
-[[maybe_unused]] constexpr float flt_max = std::numeric_limits<float>::max();
-[[maybe_unused]] constexpr float flt_min = std::numeric_limits<float>::min();
-[[maybe_unused]] constexpr float flt_true_min = std::numeric_limits<float>::denorm_min();
+constexpr double dbl_true_min = std::numeric_limits<double>::denorm_min();
+constexpr float flt_max = std::numeric_limits<float>::max();
+constexpr float flt_min = std::numeric_limits<float>::min();
+constexpr float flt_true_min = std::numeric_limits<float>::denorm_min();
 // The double closest to a multiple of π/2 (Kahan, McDonald; Muller, Elementary Functions, 11.1)
-[[maybe_unused]] const double hardest_reduction = std::ldexp(6381956970095103.0, 797);
+const double hardest_reduction = std::ldexp(6381956970095103.0, 797);
 
 // π · num / den rounded to F, from MPFR
 template<class F> F pi_times(long num, long den) {
@@ -599,7 +580,7 @@ unary_range near_range(std::string name, double c, int lo, int hi, bool signed_)
   }};
 }
 // Within 4 ulps of the double nearest k π/2, for a k of random size up to 2^max_bits
-[[maybe_unused]] unary_range near_half_pi_multiples(int max_bits) {
+unary_range near_half_pi_multiples(int max_bits) {
   return {"near multiples of pi/2", [=](rng& r, workspace& w) {
     const std::int64_t k = r.integer(1, (std::int64_t(1) << r.integer(1, max_bits)) - 1);
     mpfr_const_pi(w.t2, MPFR_RNDN);
@@ -717,7 +698,7 @@ template<class F> std::vector<special<F>> log_specials() {
 }
 
 // ---- The hard inputs of each function (measured against MPFR like the random ones)
-[[maybe_unused]] std::vector<input> trig_hard() {
+std::vector<input> trig_hard() {
   std::vector<input> v = powers_of_two<double>(true);
   for (long k = 1; k <= 64; ++k) add_neighbours(v, pi_times<double>(k, 4), 3);
   for (double x : {1e22, -1e22, 1e300, dbl_max, -dbl_max, hardest_reduction, -hardest_reduction,
@@ -725,7 +706,7 @@ template<class F> std::vector<special<F>> log_specials() {
     add_neighbours(v, x, 2);
   return v;
 }
-[[maybe_unused]] std::vector<input> exp_hard() {
+std::vector<input> exp_hard() {
   std::vector<input> v = powers_of_two<double>(true);
   for (double t : {std::log(dbl_max), std::log(std::ldexp(1.0, -1022)), std::log(std::ldexp(1.0, -1074)), std::log(std::ldexp(1.0, -1075))})
     add_neighbours(v, t, 16);
@@ -735,19 +716,19 @@ template<class F> std::vector<special<F>> log_specials() {
     add_neighbours(v, x, 2);
   return v;
 }
-[[maybe_unused]] std::vector<input> log_hard() {
+std::vector<input> log_hard() {
   std::vector<input> v = powers_of_two<double>(false);
   add_neighbours(v, 1.0, 64);
   for (double x : {std::sqrt(2.0), std::sqrt(0.5), 2.718281828459045, 0.5, 2.0, 10.0, dbl_max, dbl_min, dbl_true_min})
     add_neighbours(v, x, 4);
   return v;
 }
-[[maybe_unused]] std::vector<input> asin_hard() {
+std::vector<input> asin_hard() {
   std::vector<input> v = powers_of_two<double>(true);
   for (double c : {1.0, -1.0, 0.5, -0.5, std::sqrt(0.5), -std::sqrt(0.5), 0.0}) add_neighbours(v, c, 64);
   return v;
 }
-[[maybe_unused]] std::vector<input> atan_hard() {
+std::vector<input> atan_hard() {
   std::vector<input> v = powers_of_two<double>(true);
   for (double c : {1.0, -1.0, 0.4375, 0.6875, 1.1875, 2.4375, 7.0 / 16, std::sqrt(3.0), 1 / std::sqrt(3.0), 1e16, 1e300, dbl_max})
     add_neighbours(v, c, 16);
@@ -808,7 +789,7 @@ std::vector<double_row> double_rows() {
     d.ours_for_specials = ours;
     rows.push_back(std::move(d));
   };
-  [[maybe_unused]] const double pi = 3.141592653589793;
+  const double pi = 3.141592653589793;
 
   double_row* s = unary("sqrt", [](double x) { return hm::sqrt(x); }, mpfr_sqrt,
         {exponent_range("all exponents (subnormal too)", 0, 2046, false), uniform_range("[0, 1]", 0.0, 1.0),
@@ -817,7 +798,6 @@ std::vector<double_row> double_rows() {
   s->bound = 0.5;
   s->must_round_correctly = true;
 
-#ifdef HAVE_HYPOT
   binary("hypot", [](double x, double y) { return hm::hypot(x, y); }, mpfr_hypot,
          {pair_range("random exponents", [](rng& r) { return input{r.exponents(0, 2046), r.exponents(0, 2046)}; }),
           pair_range("exponents within 30", [](rng& r) {
@@ -831,8 +811,6 @@ std::vector<double_row> double_rows() {
             return input{x, random_sign(r, x * r.log_uniform(0x1p-60, 0x1p-20))}; })},
          pairs_hard<double>(false), hypot_specials<double>());
 
-#endif
-#ifdef HAVE_TRIG
   const std::vector<unary_range> trig_ranges = {
       exponent_range("tiny, |x| < 2^-26 (subnormal too)", 0, 996), uniform_range("[-pi/4, pi/4]", -pi / 4, pi / 4),
       uniform_range("[-pi, pi]", -pi, pi), uniform_range("[-1e6, 1e6]", -1e6, 1e6),
@@ -849,12 +827,10 @@ std::vector<double_row> double_rows() {
     d.specials = sin_specials<double>();
     d.cos_specials = cos_specials<double>();
     d.measure = sincos_measure();
-    d.ours_for_specials = [](double a, double) { return ours_sincos(a).sin; };
+    d.ours_for_specials = [](double a, double) { return hm::sincos(a).sin; };
     rows.push_back(std::move(d));
   }
 
-#endif
-#ifdef HAVE_INVERSE_TRIG
   const std::vector<unary_range> asin_ranges = {
       uniform_range("[-1, 1]", -1, 1), near_range("near +-1", 1.0, -60, -1, true), near_range("near +-0.5", 0.5, -60, -4, true),
       exponent_range("tiny, |x| < 2^-26 (subnormal too)", 0, 996), exponent_range("|x| in [2^-26, 1), random exponents", 997, 1022)};
@@ -880,8 +856,6 @@ std::vector<double_row> double_rows() {
           pair_range("subnormal operands", [](rng& r) { return input{r.exponents(0, 2), r.exponents(0, 2)}; })},
          pairs_hard<double>(true), atan2_specials<double>());
 
-#endif
-#ifdef HAVE_EXP_LOG
   unary("exp", [](double x) { return hm::exp(x); }, mpfr_exp,
         {uniform_range("[-745.2, 709.8]", -745.2, 709.8), uniform_range("[-1, 1]", -1, 1),
          exponent_range("tiny, |x| < 2^-20 (subnormal too)", 0, 1002), exponent_range("|x| in [2^-20, 2^10], random exponents", 1003, 1032),
@@ -891,7 +865,6 @@ std::vector<double_row> double_rows() {
         {near_range("near 1", 1.0, -60, -2, false), exponent_range("all exponents (subnormal too)", 0, 2046, false),
          uniform_range("[0.5, 2]", 0.5, 2), exponent_range("subnormal", 0, 0, false), uniform_range("[1, 1e6]", 1, 1e6)},
         log_hard(), log_specials<double>());
-#endif
   return rows;
 }
 
@@ -931,14 +904,13 @@ std::vector<float_row> float_rows() {
     d.specials = std::move(specials);
     rows.push_back(std::move(d));
   };
-  [[maybe_unused]] const float half_pi = pi_times<float>(1, 2), pi = pi_times<float>(1, 1);
+  const float half_pi = pi_times<float>(1, 2), pi = pi_times<float>(1, 1);
 
   float_row* s = unary("sqrt", [](float x) { return hm::sqrt(x); }, [](double x) { return std::sqrt(x); }, mpfr_sqrt,
         uniform_range("[0, 1e6]", 0, 1e6), float_hard<float>({2.0f, 3.0f, flt_max, flt_min}, 8, false), sqrt_specials<float>());
   s->bound = 0.5;
   s->must_round_correctly = true;
 
-#ifdef HAVE_HYPOT
   const std::vector<binary_range> hypot_ranges = {
       pair_range("random bit patterns", [](rng& r) { return input{float_bits(r), float_bits(r)}; }),
       pair_range("random exponents", [](rng& r) { return input{float_exponents(r, 0, 254), float_exponents(r, 0, 254)}; }),
@@ -951,8 +923,6 @@ std::vector<float_row> float_rows() {
   binary("hypot", [](float x, float y) { return hm::hypot(x, y); }, [](double x, double y) { return std::hypot(x, y); }, mpfr_hypot,
          hypot_ranges, pairs_hard<float>(false), hypot_specials<float>());
 
-#endif
-#ifdef HAVE_TRIG
   const std::vector<input> trig_hard_f = float_hard<float>({half_pi, pi, 2 * pi, 3 * half_pi, 1e10f, 1e20f, flt_max, -flt_max, 0.7853982f}, 4, true);
   unary("sin", [](float x) { return hm::sin(x); }, [](double x) { return std::sin(x); }, mpfr_sin,
         uniform_range("[-pi, pi]", -3.14159265, 3.14159265), trig_hard_f, sin_specials<float>());
@@ -960,13 +930,11 @@ std::vector<float_row> float_rows() {
         uniform_range("[-pi, pi]", -3.14159265, 3.14159265), trig_hard_f, cos_specials<float>());
   unary("tan", [](float x) { return hm::tan(x); }, [](double x) { return std::tan(x); }, mpfr_tan,
         uniform_range("[-pi/2, pi/2]", -1.5707963, 1.5707963), trig_hard_f, sin_specials<float>());
-  float_row* sc = unary("sincos", [](float x) { return ours_sincos(x).sin; }, [](double x) { return std::sin(x); }, mpfr_sin,
+  float_row* sc = unary("sincos", [](float x) { return hm::sincos(x).sin; }, [](double x) { return std::sin(x); }, mpfr_sin,
         uniform_range("[-pi, pi]", -3.14159265, 3.14159265), trig_hard_f, sin_specials<float>());
   sc->is_sincos = true;
   sc->cos_specials = cos_specials<float>();
 
-#endif
-#ifdef HAVE_INVERSE_TRIG
   const std::vector<input> asin_hard_f = float_hard<float>({1.0f, -1.0f, 0.5f, -0.5f, 0.70710677f, -0.70710677f, 0.0f}, 64, true);
   unary("asin", [](float x) { return hm::asin(x); }, [](double x) { return std::asin(x); }, mpfr_asin,
         uniform_range("[-1, 1]", -1, 1), asin_hard_f, asin_specials<float>());
@@ -988,15 +956,12 @@ std::vector<float_row> float_rows() {
           pair_range("subnormal operands", [](rng& r) { return input{float_exponents(r, 0, 2), float_exponents(r, 0, 2)}; })},
          pairs_hard<float>(true), atan2_specials<float>());
 
-#endif
-#ifdef HAVE_EXP_LOG
   unary("exp", [](float x) { return hm::exp(x); }, [](double x) { return std::exp(x); }, mpfr_exp,
         uniform_range("[-104, 89]", -104, 89),
         float_hard<float>({88.72284f, 88.7228394f, -87.33655f, -103.27893f, -103.972084f, 1.0f, -1.0f}, 16, true), exp_specials<float>());
   unary("log", [](float x) { return hm::log(x); }, [](double x) { return std::log(x); }, mpfr_log,
         uniform_range("(0, 100]", 0x1p-20, 100),
         float_hard<float>({1.0f, 1.4142135f, 0.70710677f, 2.7182817f, flt_max, flt_min, flt_true_min}, 64, false), log_specials<float>());
-#endif
   return rows;
 }
 

@@ -5,23 +5,10 @@
 //   hamilton_speed [Google Benchmark flags]   defaults: --benchmark_repetitions=5
 //     --benchmark_enable_random_interleaving=true --benchmark_min_time=0.1
 #include <hamilton/math/sqrt.hpp>
-// (until every header has landed: the rows of a missing one are left out)
-#if __has_include(<hamilton/math/hypot.hpp>)
 #include <hamilton/math/hypot.hpp>
-#define HAVE_HYPOT 1
-#endif
-#if __has_include(<hamilton/math/trig.hpp>)
 #include <hamilton/math/trig.hpp>
-#define HAVE_TRIG 1
-#endif
-#if __has_include(<hamilton/math/inverse_trig.hpp>)
 #include <hamilton/math/inverse_trig.hpp>
-#define HAVE_INVERSE_TRIG 1
-#endif
-#if __has_include(<hamilton/math/exp_log.hpp>)
 #include <hamilton/math/exp_log.hpp>
-#define HAVE_EXP_LOG 1
-#endif
 
 #include <benchmark/benchmark.h>
 
@@ -120,18 +107,15 @@ void add_sincos(const std::string& label, std::shared_ptr<const inputs<F>> in, O
 }
 
 template<class F> void register_all() {
-  [[maybe_unused]] constexpr double pi = 3.141592653589793;
+  constexpr double pi = 3.141592653589793;
   unsigned seed = sizeof(F) == 8 ? 1000 : 2000;
   auto uniform = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, false, ++seed); };
-  [[maybe_unused]] auto uniform_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, true, ++seed); };
-  [[maybe_unused]] auto exponents = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, false, ++seed); };
+  auto uniform_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, true, ++seed); };
+  auto exponents = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, false, ++seed); };
 
   add_unary<F>("sqrt [0, 1e6]", uniform(0, 1e6), [](F x) { return hm::sqrt(x); }, [](F x) { return std::sqrt(x); });
-#ifdef HAVE_HYPOT
   add_binary<F>("hypot [-100, 100]^2", uniform_pairs(-100, 100), [](F x, F y) { return hm::hypot(x, y); },
                 [](F x, F y) { return std::hypot(x, y); });
-#endif
-#ifdef HAVE_TRIG
   const auto trig = uniform(-pi, pi), large = exponents(0, 73);
   add_unary<F>("sin [-pi, pi]", trig, [](F x) { return hm::sin(x); }, [](F x) { return std::sin(x); });
   add_unary<F>("sin |x| in [1, 1e22]", large, [](F x) { return hm::sin(x); }, [](F x) { return std::sin(x); });
@@ -144,20 +128,15 @@ template<class F> void register_all() {
                   else ::sincosf(x, &s, &c);
                 });
   add_unary<F>("tan [-1.5, 1.5]", uniform(-1.5, 1.5), [](F x) { return hm::tan(x); }, [](F x) { return std::tan(x); });
-#endif
-#ifdef HAVE_INVERSE_TRIG
   const auto unit = uniform(-1, 1);
   add_unary<F>("asin [-1, 1]", unit, [](F x) { return hm::asin(x); }, [](F x) { return std::asin(x); });
   add_unary<F>("acos [-1, 1]", unit, [](F x) { return hm::acos(x); }, [](F x) { return std::acos(x); });
   add_unary<F>("atan [-10, 10]", uniform(-10, 10), [](F x) { return hm::atan(x); }, [](F x) { return std::atan(x); });
   add_binary<F>("atan2 [-10, 10]^2", uniform_pairs(-10, 10), [](F y, F x) { return hm::atan2(y, x); },
                 [](F y, F x) { return std::atan2(y, x); });
-#endif
-#ifdef HAVE_EXP_LOG
   add_unary<F>("exp [-10, 10]", uniform(-10, 10), [](F x) { return hm::exp(x); }, [](F x) { return std::exp(x); });
   add_unary<F>("log [2^-10, 2^10]", make_inputs<F>(-10, 10, spread::log_uniform_positive, false, ++seed),
                [](F x) { return hm::log(x); }, [](F x) { return std::log(x); });
-#endif
 }
 
 // ---- Collecting the runs, and the table

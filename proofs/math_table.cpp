@@ -1,7 +1,6 @@
 // proofs/math_table.cpp: a 4096-entry sine and cosine table over [0, 2π) is one constexpr
 // variable under each compiler's default constexpr limits (GCC: 33,554,432 operations; Clang:
 // 1,048,576 steps an evaluation), and its entries are right. static_assert only.
-#if __has_include(<hamilton/math/trig.hpp>)  // (until trig.hpp has landed)
 #include <hamilton/math/trig.hpp>
 
 #include <array>
@@ -60,4 +59,3 @@ static_assert(symmetric(entries, -1.0, 1.0, 0x1p-50), "sin(2π − x) == −sin 
 static_assert(symmetric(entries / 2, 1.0, -1.0, 0x1p-50), "sin(π − x) == sin x and cos(π − x) == −cos x, to 4 ulps of 1");
 static_assert(pythagorean(0x1p-50), "sin² + cos² is within 4 ulps of 1 for every entry");
 static_assert(within_unit_interval(), "every sine and cosine lies in [−1, 1]");
-#endif

@@ -3,7 +3,6 @@
 // overflow and underflow edges, log over every exponent.
 #include "same_bits.hpp"
 
-#if __has_include(<hamilton/math/exp_log.hpp>)
 #include <hamilton/math/exp_log.hpp>
 
 namespace {
@@ -40,4 +39,3 @@ TEST_CASE("log double: the compile-time table equals the run-time calls bit for 
 TEST_CASE("log float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<log_case<float>>() == 0);
 }
-#endif

@@ -3,7 +3,6 @@
 // inputs).
 #include "same_bits.hpp"
 
-#if __has_include(<hamilton/math/inverse_trig.hpp>)
 #include <hamilton/math/inverse_trig.hpp>
 
 namespace {
@@ -61,4 +60,3 @@ TEST_CASE("atan2 double: the compile-time table equals the run-time calls bit fo
 TEST_CASE("atan2 float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<atan2_case<float>>() == 0);
 }
-#endif

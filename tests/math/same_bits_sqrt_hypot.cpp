@@ -3,10 +3,7 @@
 #include "same_bits.hpp"
 
 #include <hamilton/math/sqrt.hpp>
-#if __has_include(<hamilton/math/hypot.hpp>)
 #include <hamilton/math/hypot.hpp>
-#define HAVE_HYPOT 1
-#endif
 
 namespace {
 namespace hm = hamilton::math;
@@ -22,13 +19,11 @@ template<class F> struct sqrt_case {
   static constexpr std::array<F, table_size> a = make_inputs<F>(all_magnitudes<F>(0, 1e6), 11), b{};
   static constexpr F f(F x, F) { return hm::sqrt(x); }
 };
-#ifdef HAVE_HYPOT
 template<class F> struct hypot_case {
   static constexpr std::array<F, table_size> a = make_inputs<F>(all_magnitudes<F>(-100, 100), 12),
                                               b = make_inputs<F>(all_magnitudes<F>(-100, 100), 13);
   static constexpr F f(F x, F y) { return hm::hypot(x, y); }
 };
-#endif
 }  // namespace
 
 TEST_CASE("sqrt double: the compile-time table equals the run-time calls bit for bit") {
@@ -37,11 +32,9 @@ TEST_CASE("sqrt double: the compile-time table equals the run-time calls bit for
 TEST_CASE("sqrt float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<sqrt_case<float>>() == 0);
 }
-#ifdef HAVE_HYPOT
 TEST_CASE("hypot double: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<hypot_case<double>>() == 0);
 }
 TEST_CASE("hypot float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<hypot_case<float>>() == 0);
 }
-#endif

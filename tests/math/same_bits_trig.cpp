@@ -3,7 +3,6 @@
 // [−2π, 2π], magnitudes up to 2^90 and random bit patterns (up to DBL_MAX, NaN, inf).
 #include "same_bits.hpp"
 
-#if __has_include(<hamilton/math/trig.hpp>)
 #include <hamilton/math/trig.hpp>
 
 namespace {
@@ -56,4 +55,3 @@ TEST_CASE("sincos double: the compile-time table equals the run-time calls bit f
 TEST_CASE("sincos float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<sincos_case<float>>() == 0);
 }
-#endif
