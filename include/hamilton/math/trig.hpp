@@ -155,9 +155,9 @@ constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {
 // double ---------------------------------------------------------------------------------------
 
 /** sin x and cos x from one argument reduction, the same bits as sin(x) and cos(x).
- *  x = n·π/2 + r (Cody–Waite, or Payne–Hanek for |x| >= 2^20·π/2), r as a double-double; fdlibm's
- *  minimax kernels for sin r and cos r, placed by n mod 4. sincos(±0) = {±0, 1}; ±inf and NaN
- *  give NaN. Example: `auto [s, c] = sincos(0.5);` */
+ *  x = n·π/2 + r (Cody–Waite, or Payne–Hanek for |x| >= 2^20·π/2), r as a double-double; minimax
+ *  kernels for sin r and cos r (fdlibm's coefficients, the large term added exactly), placed by
+ *  n mod 4. sincos(±0) = {±0, 1}; ±inf and NaN give NaN. Example: `auto [s, c] = sincos(0.5);` */
 constexpr sincos_result<double> sincos(double x) noexcept {
   const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
   const double ax = detail::abs(x);
