@@ -25,9 +25,13 @@ struct axis_angle {
 
 namespace detail {
 template<class T> constexpr quaternion<T> unchecked_from_axis_angle(const vec3<T>& axis, const T& angle) {
-  const T n = norm(axis);  // u = axis/|axis| first, so that a unit axis comes through exactly
+  // u = axis/|axis| first, so that a unit axis comes through exactly; scaled by a power of two
+  // first where |axis| would overflow or be subnormal (see normalizing_exponent)
+  const int k = normalizing_exponent(largest_magnitude(axis.x, axis.y, axis.z));
+  const vec3<T> a{scaled_by(axis.x, k), scaled_by(axis.y, k), scaled_by(axis.z, k)};
+  const T n = norm(a);
   const math::sincos_result<T> half = math::sincos(angle / T(2));
-  return {half.cos, axis.x / n * half.sin, axis.y / n * half.sin, axis.z / n * half.sin};
+  return {half.cos, a.x / n * half.sin, a.y / n * half.sin, a.z / n * half.sin};
 }
 }  // namespace detail
 

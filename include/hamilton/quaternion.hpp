@@ -145,18 +145,27 @@ template<ring_scalar T> constexpr quaternion<T>& operator*=(quaternion<T>& q, co
 /** |q| = √(w² + x² + y² + z²), without overflow or underflow for huge or tiny q. */
 template<real_field_scalar T> constexpr T norm(const quaternion<T>& q) { return detail::norm_of(q.w, q.x, q.y, q.z); }
 
-/** q / |q|, the unit quaternion of q's direction. Precondition: q != 0; `try_normalize` is the
- *  checked form. NaN components give NaN. */
+namespace detail {
+// s / |s| for s = q 2^k, the power of two that keeps |s| finite and of full precision when |q|
+// would overflow or be subnormal (k = 0 otherwise, the plain q / |q|).
+template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
+  const int k = normalizing_exponent(largest_magnitude(q.w, q.x, q.y, q.z));
+  const quaternion<T> s{scaled_by(q.w, k), scaled_by(q.x, k), scaled_by(q.y, k), scaled_by(q.z, k)};
+  const T n = norm(s);
+  return {s.w / n, s.x / n, s.y / n, s.z / n};
+}
+}  // namespace detail
+
+/** q / |q|, the unit quaternion of q's direction, also for q near overflow or subnormal.
+ *  Precondition: q != 0; `try_normalize` is the checked form. NaN components give NaN. */
 template<real_field_scalar T> constexpr quaternion<T> normalize(const quaternion<T>& q) {
   HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
-  const T n = norm(q);
-  return {q.w / n, q.x / n, q.y / n, q.z / n};
+  return detail::unchecked_normalize(q);
 }
 /** q / |q|, or nullopt when q == 0. */
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) {
   if (detail::is_zero(q)) return std::nullopt;
-  const T n = norm(q);
-  return quaternion<T>{q.w / n, q.x / n, q.y / n, q.z / n};
+  return detail::unchecked_normalize(q);
 }
 
 // The complex plane inside the quaternions, as the 1–i plane

@@ -51,17 +51,26 @@ template<ring_scalar T> constexpr T squared_norm(const vec3<T>& a) { return dot(
 
 /** |a|, without overflow or underflow for huge or tiny a. */
 template<real_field_scalar T> constexpr T norm(const vec3<T>& a) { return detail::norm_of(a.x, a.y, a.z, T(0)); }
-/** a / |a|. Precondition: a != 0; `try_normalize` is the checked form. */
+namespace detail {
+// s / |s| for s = a 2^k, scaled where |a| would overflow or be subnormal (see normalizing_exponent).
+template<class T> constexpr vec3<T> unchecked_normalize(const vec3<T>& a) {
+  const int k = normalizing_exponent(largest_magnitude(a.x, a.y, a.z));
+  const vec3<T> s{scaled_by(a.x, k), scaled_by(a.y, k), scaled_by(a.z, k)};
+  const T n = norm(s);
+  return {s.x / n, s.y / n, s.z / n};
+}
+}  // namespace detail
+
+/** a / |a|, also for a near overflow or subnormal. Precondition: a != 0; `try_normalize` is the
+ *  checked form. */
 template<real_field_scalar T> constexpr vec3<T> normalize(const vec3<T>& a) {
   HAMILTON_EXPECTS(!(a == vec3<T>{T(0), T(0), T(0)}), "the vector is not zero");
-  const T n = norm(a);
-  return {a.x / n, a.y / n, a.z / n};
+  return detail::unchecked_normalize(a);
 }
 /** a / |a|, or nullopt when a == 0. */
 template<real_field_scalar T> constexpr std::optional<vec3<T>> try_normalize(const vec3<T>& a) {
   if (a == vec3<T>{T(0), T(0), T(0)}) return std::nullopt;
-  const T n = norm(a);
-  return vec3<T>{a.x / n, a.y / n, a.z / n};
+  return detail::unchecked_normalize(a);
 }
 
 }  // namespace hamilton

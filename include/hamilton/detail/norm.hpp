@@ -29,6 +29,22 @@ template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const 
           sc = fp::scale_by_power_of_two(c, shift), sd = fp::scale_by_power_of_two(d, shift);
   return fp::scale_by_power_of_two(math::sqrt(sa * sa + sb * sb + sc * sc + sd * sd), -shift);
 }
+
+// The power of two 2^k that brings components of largest magnitude m where their norm is
+// finite and keeps full precision, before they are divided by it (normalize, from_axis_angle):
+// 0 in the ordinary range; -e for m in the top binade [2^bias, max] (the norm, up to 2m, could
+// overflow); bias + mantissa_bits for a subnormal m (the norm would keep a subnormal's few
+// bits; scaling up is exact); 0 for inf and NaN, which propagate as they are.
+template<class T> constexpr int normalizing_exponent(const T& m) {
+  namespace fp = math::detail;
+  if (!fp::is_finite(m)) return 0;
+  const int field = fp::exponent_field(m);
+  if (field == 0) return fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits;
+  if (field >= 2 * fp::ieee<T>::bias) return fp::ieee<T>::bias - field;
+  return 0;
+}
+// c 2^k, with c itself for k = 0 (the ordinary range computes the same bits as without scaling).
+template<class T> constexpr T scaled_by(const T& c, int k) { return k == 0 ? c : math::detail::scale_by_power_of_two(c, k); }
 }  // namespace detail
 
 }  // namespace hamilton
