@@ -143,11 +143,20 @@ constexpr reduced_angle reduce(double ax) noexcept {  // finite ax >= 0
   return ax < medium_limit ? reduce_medium(ax) : reduce_huge(ax);
 }
 
-constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {  // finite ax >= 0
+/** x − n·π/2 for a finite float x >= short_limit_float, in double; n mod 4 in `quadrant`. */
+constexpr double reduce_for_float_long(double ax, std::uint32_t& quadrant) noexcept {
   if (ax < medium_limit_float) return reduce_float(ax, quadrant);
   const reduced_angle r = reduce_huge(ax);
   quadrant = r.quadrant;
   return r.hi + r.lo;
+}
+
+/** x − n·π/2 for a finite float x >= 0, in double; the common case inline, the rest apart. */
+constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {
+  if (!(ax < short_limit_float)) return reduce_for_float_long(ax, quadrant);
+  const double t = ax * two_over_pi + rounding_shifter, n = t - rounding_shifter;
+  quadrant = std::uint32_t(to_bits(t)) & 3u;
+  return (ax - n * pio2_short_1) - n * pio2_short_2;
 }
 
 }  // namespace detail
