@@ -1,4 +1,4 @@
-# Property tests: Catch2 + RapidCheck, with Eigen, CGAL's exact kernels and exact integer
+# Property tests: Catch2 + RapidCheck, with Eigen, CGAL's exact kernels, MPFR and exact integer
 # arithmetic as oracles. The packages are found here only: a user of the headers needs none.
 # Every TEST_CASE is one property and becomes one ctest test (catch_discover_tests). The number
 # of cases comes from RC_PARAMS in the environment (scripts/test exports max_success=1000);
@@ -27,3 +27,14 @@ hamilton_add_property_test(hamilton_test_eigen eigen.cpp LIBRARIES Eigen3::Eigen
 hamilton_add_property_test(hamilton_test_cgal cgal.cpp LIBRARIES CGAL::CGAL)
 hamilton_add_property_test(hamilton_test_integer integer.cpp)
 hamilton_add_property_test(hamilton_test_preconditions preconditions.cpp)
+
+# MPFR (the high-precision oracle of rotations.cpp) has no CMake package: found by hand.
+find_library(HAMILTON_MPFR_LIBRARY mpfr REQUIRED)
+find_library(HAMILTON_GMP_LIBRARY gmp REQUIRED)
+find_path(HAMILTON_MPFR_INCLUDE mpfr.h REQUIRED)
+add_library(hamilton_test_mpfr INTERFACE)
+target_include_directories(hamilton_test_mpfr INTERFACE ${HAMILTON_MPFR_INCLUDE})
+target_link_libraries(hamilton_test_mpfr INTERFACE ${HAMILTON_MPFR_LIBRARY} ${HAMILTON_GMP_LIBRARY})
+
+# Axis-angle, rotation, normalize and slerp against Eigen and MPFR: one translation unit.
+hamilton_add_property_test(hamilton_test_rotations rotations.cpp LIBRARIES Eigen3::Eigen hamilton_test_mpfr)

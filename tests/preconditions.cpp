@@ -2,9 +2,11 @@
 // as firmware's may), each violated precondition calls it exactly once, names the right
 // condition, and the function returns without undefined behaviour (the sanitizer build runs
 // these too); the checked forms return std::nullopt instead. The oracle is the precondition as
-// documented in the header, and for the valid inputs the unchecked form.
+// documented in the header, and for the valid inputs the unchecked form. Last, NaN: it passes
+// the preconditions and propagates to the results (the error policy of DESIGN.md).
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -13,7 +15,9 @@
 
 #include <rapidcheck/catch.h>
 
+#include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
+#include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rational.hpp>
 #include <hamilton/rotation.hpp>
@@ -58,6 +62,75 @@ rc::Gen<quaternion<rational>> unit_rational_quaternion() {
                      c, c),
       [](const quaternion<rational>& q) { return !(q == quaternion<rational>::zero()); });
   return rc::gen::map(p, [](const quaternion<rational>& q) -> quaternion<rational> { return q * q / squared_norm(q); });
+}
+
+// Floating point: bad input, and NaN --------------------------------------------------------
+
+template<class F> bool same_bits(const vec3<F>& a, const vec3<F>& b) {
+  return std::bit_cast<std::array<unsigned char, sizeof a>>(a) == std::bit_cast<std::array<unsigned char, sizeof b>>(b);
+}
+template<class F> bool all_nan(const quaternion<F>& q) { return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z); }
+template<class F> bool all_nan(const vec3<F>& v) { return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z); }
+
+/** A zero of either sign. */
+template<class F> rc::Gen<F> signed_zero() { return rc::gen::element(F(0), F(-0.0)); }
+/** A zero quaternion with zeros of either sign: normalize's precondition treats -0 as 0. */
+template<class F> rc::Gen<quaternion<F>> signed_zero_quaternion() {
+  return rc::gen::construct<quaternion<F>>(signed_zero<F>(), signed_zero<F>(), signed_zero<F>(), signed_zero<F>());
+}
+template<class F> rc::Gen<vec3<F>> signed_zero_vec3() { return rc::gen::construct<vec3<F>>(signed_zero<F>(), signed_zero<F>(), signed_zero<F>()); }
+
+/** The exponent range of scaled_quaternion: 2^±300 in double, 2^±40 in float (a squared norm
+ *  stays finite and normal). */
+template<class F> constexpr int range = std::numeric_limits<F>::digits > 24 ? 300 : 40;
+
+/** A unit quaternion (within a few ulps), normalize of a random one. */
+template<class F> rc::Gen<quaternion<F>> unit_quaternion() {
+  return rc::gen::map(hamilton_test::scaled_quaternion<F>(range<F>), [](const quaternion<F>& q) { return normalize(q); });
+}
+/** A quaternion that slerp's precondition rejects: |q|² off 1 by more than 2^-26 (double) or
+ *  2^-12 (float): zero, random ones from 2^-300 to 2^300, or within 2^-10 of unit norm. */
+template<class F> rc::Gen<quaternion<F>> non_unit_quaternion() {
+  const auto off_unit = [](const quaternion<F>& q) {
+    const F tolerance = std::numeric_limits<F>::digits > 24 ? F(0x1p-26) : F(0x1p-12);
+    return !(std::fabs(squared_norm(q) - F(1)) <= tolerance);
+  };
+  return rc::gen::weightedOneOf<quaternion<F>>({
+      {1, rc::gen::just(quaternion<F>::zero())},
+      {4, rc::gen::suchThat(hamilton_test::scaled_quaternion<F>(range<F>), off_unit)},
+      {2, rc::gen::suchThat(rc::gen::map(unit_quaternion<F>(), [](const quaternion<F>& q) { return q * F(1 + 0x1p-10); }), off_unit)},
+  });
+}
+
+/** NaN of either sign. */
+template<class F> rc::Gen<F> nan() {
+  return rc::gen::element(std::numeric_limits<F>::quiet_NaN(), -std::numeric_limits<F>::quiet_NaN());
+}
+/** q with its component number `place` replaced by a NaN. */
+template<class F> quaternion<F> with_nan(quaternion<F> q, int place, F nan) {
+  (place == 0 ? q.w : place == 1 ? q.x : place == 2 ? q.y : q.z) = nan;
+  return q;
+}
+template<class F> vec3<F> with_nan(vec3<F> v, int place, F nan) {
+  (place == 0 ? v.x : place == 1 ? v.y : v.z) = nan;
+  return v;
+}
+template<class F> rc::Gen<quaternion<F>> quaternion_with_a_nan() {
+  return rc::gen::apply([](const quaternion<F>& q, int place, F n) { return with_nan(q, place, n); },
+                        hamilton_test::scaled_quaternion<F>(range<F>), rc::gen::inRange(0, 4), nan<F>());
+}
+template<class F> rc::Gen<vec3<F>> vec3_with_a_nan() {
+  return rc::gen::apply([](const vec3<F>& v, int place, F n) { return with_nan(v, place, n); }, hamilton_test::scaled_vec3<F>(range<F>),
+                        rc::gen::inRange(0, 3), nan<F>());
+}
+/** An angle in [-8, 8] on a grid of 2^-20. */
+template<class F> rc::Gen<F> some_angle() {
+  return rc::gen::map(hamilton_test::centered(std::int64_t(8) << 20), [](std::int64_t k) { return F(k) / F(1 << 20); });
+}
+/** t in [0, 1]: 0, 1, or on a grid of 2^-20 in between. */
+template<class F> rc::Gen<F> some_fraction() {
+  return rc::gen::weightedOneOf<F>({{1, rc::gen::element(F(0), F(1))},
+                                    {4, rc::gen::map(rc::gen::resize(100, rc::gen::inRange(0, (1 << 20) + 1)), [](int k) { return F(k) / F(1 << 20); })}});
 }
 
 }  // namespace
@@ -227,3 +300,180 @@ TEST_CASE("rational overflow and division by zero call the handler exactly once 
   CHECK(rational(int64_min) / rational(2) == rational(int64_min / 2));
   CHECK(counter.count() == 0);
 }
+
+// Floating point: bad input at run time ------------------------------------------------------
+// What the functions give after the handler returns is no contract (a defined value, nothing
+// more); it is written here for the record: normalize(0) = 0/0 in every component, NaN;
+// from_axis_angle(0, θ) = (cos(θ/2), NaN, NaN, NaN) (the axis divided by its norm, 0/0);
+// slerp of non-unit p, q: the formula evaluated on them as they are.
+
+#define HAMILTON_BOTH_TYPES(name, body)                                    \
+  TEST_CASE(name " (double)") { rc::prop(name " (double)", body<double>); } \
+  TEST_CASE(name " (float)") { rc::prop(name " (float)", body<float>); }
+
+namespace {
+
+template<class F> void normalize_of_zero_calls_the_handler_once() {
+  const quaternion<F> zero = *signed_zero_quaternion<F>();
+  precondition_counter counter;
+  (void)normalize(zero);
+  RC_ASSERT(counter.count() == 1);
+  RC_ASSERT(contains(counter.last(), "the quaternion is not zero"));
+}
+
+template<class F> void from_axis_angle_with_a_zero_axis_calls_the_handler_once() {
+  const vec3<F> axis = *signed_zero_vec3<F>();
+  const F theta = *some_angle<F>();
+  precondition_counter counter;
+  (void)hamilton::from_axis_angle(axis, theta);
+  RC_ASSERT(counter.count() == 1);
+  RC_ASSERT(contains(counter.last(), "the rotation axis is not zero"));
+}
+
+// One call even when both are non-unit: slerp checks both in one precondition.
+template<class F> void slerp_of_non_unit_quaternions_calls_the_handler_once() {
+  const int which = *rc::gen::inRange(0, 3);  // p non-unit, q non-unit, both
+  const quaternion<F> p = which == 1 ? *unit_quaternion<F>() : *non_unit_quaternion<F>();
+  const quaternion<F> q = which == 0 ? *unit_quaternion<F>() : *non_unit_quaternion<F>();
+  const F t = *some_fraction<F>();
+  RC_LOG() << "|p|^2 = " << hamilton_test::show_scalar(squared_norm(p)) << ", |q|^2 = " << hamilton_test::show_scalar(squared_norm(q)) << '\n';
+  precondition_counter counter;
+  (void)slerp(p, q, t);
+  RC_ASSERT(counter.count() == 1);
+  RC_ASSERT(contains(counter.last(), "the quaternions are unit quaternions"));
+}
+
+template<class F> void slerp_of_unit_quaternions_calls_nothing() {
+  const quaternion<F> p = *unit_quaternion<F>(), q = *unit_quaternion<F>();
+  const F t = *some_fraction<F>();
+  precondition_counter counter;
+  (void)slerp(p, q, t);
+  RC_ASSERT(counter.count() == 0);
+}
+
+// try_normalize against the unchecked form, bit for bit, over 2^±1000 (double) and 2^±100
+// (float), both ends of the range included through normalize's power-of-two scaling.
+template<class F> void try_normalize_is_nullopt_at_zero_and_normalize_elsewhere() {
+  constexpr bool is_double = std::numeric_limits<F>::digits > 24;
+  const bool zero = *rc::gen::weightedOneOf<bool>({{1, rc::gen::just(true)}, {4, rc::gen::just(false)}});
+  RC_CLASSIFY(zero, "zero");
+  precondition_counter counter;
+  if (zero) {
+    RC_ASSERT(!try_normalize(*signed_zero_quaternion<F>()).has_value());
+  } else {
+    const quaternion<F> q = *hamilton_test::scaled_quaternion<F>(is_double ? 1000 : 100);
+    const std::optional<quaternion<F>> t = try_normalize(q);
+    RC_ASSERT(t.has_value());
+    RC_ASSERT(same_bits(*t, normalize(q)));
+  }
+  RC_ASSERT(counter.count() == 0);
+}
+
+template<class F> void try_from_axis_angle_is_nullopt_for_a_zero_axis_and_from_axis_angle_elsewhere() {
+  constexpr bool is_double = std::numeric_limits<F>::digits > 24;
+  const bool zero = *rc::gen::weightedOneOf<bool>({{1, rc::gen::just(true)}, {4, rc::gen::just(false)}});
+  const F theta = *some_angle<F>();
+  RC_CLASSIFY(zero, "zero axis");
+  precondition_counter counter;
+  if (zero) {
+    RC_ASSERT(!try_from_axis_angle(*signed_zero_vec3<F>(), theta).has_value());
+  } else {
+    const vec3<F> axis = *hamilton_test::scaled_vec3<F>(is_double ? 1000 : 100);
+    const std::optional<quaternion<F>> t = try_from_axis_angle(axis, theta);
+    RC_ASSERT(t.has_value());
+    RC_ASSERT(same_bits(*t, hamilton::from_axis_angle(axis, theta)));
+  }
+  RC_ASSERT(counter.count() == 0);
+}
+
+// NaN propagates (DESIGN.md, error policy: NaN in, NaN out, as in C), and a NaN passes the
+// preconditions: no handler call. The oracle is that contract; where an output does not depend
+// on the NaN input, the test says what it is instead.
+
+// normalize: |q| is NaN, so every component q_i / |q| is.
+template<class F> void normalize_of_a_nan_is_nan() {
+  const quaternion<F> q = *quaternion_with_a_nan<F>();
+  precondition_counter counter;
+  const quaternion<F> n = normalize(q);
+  const std::optional<quaternion<F>> t = try_normalize(q);
+  RC_LOG() << "normalize(" << q << ") = " << n << '\n';
+  RC_ASSERT(all_nan(n));
+  RC_ASSERT(t.has_value());
+  RC_ASSERT(all_nan(*t));
+  RC_ASSERT(counter.count() == 0);
+}
+
+// from_axis_angle: a NaN angle makes sin and cos NaN, so all four components; an infinite angle
+// too (sin and cos of ±inf are NaN). A NaN axis component makes |axis|, hence x, y and z, NaN,
+// while w = cos(θ/2) does not depend on the axis and is exactly that.
+template<class F> void from_axis_angle_of_a_nan_is_nan() {
+  const vec3<F> axis = *hamilton_test::scaled_vec3<F>(range<F>);
+  const F bad_angle = *rc::gen::element(std::numeric_limits<F>::quiet_NaN(), -std::numeric_limits<F>::quiet_NaN(),
+                                        std::numeric_limits<F>::infinity(), -std::numeric_limits<F>::infinity());
+  const vec3<F> bad_axis = *vec3_with_a_nan<F>();
+  const F theta = *some_angle<F>();
+  precondition_counter counter;
+  const quaternion<F> a = hamilton::from_axis_angle(axis, bad_angle);
+  const quaternion<F> b = hamilton::from_axis_angle(bad_axis, theta);
+  RC_LOG() << "from_axis_angle(" << axis << ", " << hamilton_test::show_scalar(bad_angle) << ") = " << a << "\nfrom_axis_angle(" << bad_axis
+           << ", " << hamilton_test::show_scalar(theta) << ") = " << b << '\n';
+  RC_ASSERT(all_nan(a));
+  RC_ASSERT(std::isnan(b.x) && std::isnan(b.y) && std::isnan(b.z));
+  RC_ASSERT(b.w == hamilton::math::cos(theta / F(2)));
+  RC_ASSERT(counter.count() == 0);
+}
+
+// slerp: a NaN component in p or q makes Ω NaN, and a NaN t the coefficients: four NaNs. The
+// endpoints are the documented exceptions: t = 0 returns p as it is, t = 1 returns q (a NaN
+// dot product is not < 0, so q is not negated).
+template<class F> void slerp_of_a_nan_is_nan() {
+  const int which = *rc::gen::inRange(0, 3);  // NaN in p, in q, or t NaN
+  const quaternion<F> p = which == 0 ? *quaternion_with_a_nan<F>() : *unit_quaternion<F>();
+  const quaternion<F> q = which == 1 ? *quaternion_with_a_nan<F>() : *unit_quaternion<F>();
+  const F t = which == 2 ? *nan<F>() : *some_fraction<F>();
+  precondition_counter counter;
+  const quaternion<F> s = slerp(p, q, t);
+  RC_LOG() << "slerp(" << p << ", " << q << ", " << hamilton_test::show_scalar(t) << ") = " << s << '\n';
+  if (which != 2 && t == F(0)) {
+    RC_ASSERT(same_bits(s, p));
+  } else if (which != 2 && t == F(1)) {
+    RC_ASSERT(same_bits(s, q));  // dot(p, q) is NaN, not < 0
+  } else {
+    RC_ASSERT(all_nan(s));
+  }
+  RC_ASSERT(counter.count() == 0);
+}
+
+// rotate: a NaN in q reaches every component through t = 2 u × v and u × t (w multiplies t); a
+// NaN in v reaches its own component through v and the other two through t.
+template<class F> void rotate_of_a_nan_is_nan() {
+  const bool in_q = *rc::gen::arbitrary<bool>();
+  const quaternion<F> q = in_q ? *quaternion_with_a_nan<F>() : *unit_quaternion<F>();
+  const vec3<F> v = in_q ? *hamilton_test::scaled_vec3<F>(range<F>) : *vec3_with_a_nan<F>();
+  precondition_counter counter;
+  const vec3<F> r = rotate(q, v);
+  RC_LOG() << "rotate(" << q << ", " << v << ") = " << r << '\n';
+  RC_ASSERT(all_nan(r));
+  RC_ASSERT(counter.count() == 0);
+}
+
+}  // namespace
+
+HAMILTON_BOTH_TYPES("normalize(zero quaternion, zeros of either sign) calls the handler once and returns",
+                    normalize_of_zero_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("from_axis_angle(zero axis, θ) calls the handler once and returns, for any θ",
+                    from_axis_angle_with_a_zero_axis_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("slerp(p, q, t) with p or q not unit (|q|^2 - 1 beyond 2^-26, 2^-12 in float) calls the handler once and returns",
+                    slerp_of_non_unit_quaternions_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("slerp(p, q, t) of unit quaternions calls no handler", slerp_of_unit_quaternions_calls_nothing)
+HAMILTON_BOTH_TYPES("try_normalize(0) is nullopt and try_normalize(q) == normalize(q) bit for bit otherwise",
+                    try_normalize_is_nullopt_at_zero_and_normalize_elsewhere)
+HAMILTON_BOTH_TYPES("try_from_axis_angle(0, θ) is nullopt and try_from_axis_angle(axis, θ) == from_axis_angle(axis, θ) bit for bit otherwise",
+                    try_from_axis_angle_is_nullopt_for_a_zero_axis_and_from_axis_angle_elsewhere)
+HAMILTON_BOTH_TYPES("normalize(q) and try_normalize(q) with a NaN component are NaN in every component, no handler call",
+                    normalize_of_a_nan_is_nan)
+HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; with a NaN axis component x, y, z are NaN and w is cos(θ/2)",
+                    from_axis_angle_of_a_nan_is_nan)
+HAMILTON_BOTH_TYPES("slerp with a NaN in p, q or t is all NaN, but exactly p at t = 0 and q at t = 1; no handler call",
+                    slerp_of_a_nan_is_nan)
+HAMILTON_BOTH_TYPES("rotate(q, v) with a NaN in q or v is NaN in every component, no handler call", rotate_of_a_nan_is_nan)
