@@ -11,43 +11,58 @@
 
 namespace hamilton::math {
 
-/** √(x² + y²) without intermediate overflow or underflow, within 1 ulp (nearly always correctly
- *  rounded). Method: Borges, "An Improved Algorithm for hypot(a, b)" (arXiv:1904.09481, 2019):
- *  operands scaled by 2^∓600 when large or tiny, h = √(x² + y²) rounded, then one Newton step
- *  h − (h² − x² − y²)/(2h) with the residual computed without cancellation and without FMA.
- *  hypot(±inf, y) = +inf even for a NaN y; otherwise a NaN gives NaN; hypot(x, ±0) = |x|. */
-constexpr double hypot(double x, double y) noexcept {
-  using namespace detail;
-  double a = abs(x), b = abs(y);
-  if (a < b) { const double t = a; a = b; b = t; }
-  // One test for the common case: a ≤ 2^450, b ≥ 2^-450, b/a ≥ 2^-27 (false for inf, NaN and 0)
-  double scale = 1.0;
-  if (!(a <= 0x1p450 && b >= 0x1p-450 && b >= a * 0x1p-27)) {
-    if (is_inf(x) || is_inf(y)) return std::numeric_limits<double>::infinity();
-    if (is_nan(x) || is_nan(y)) return is_nan(x) ? x : y;  // no arithmetic on a NaN (Clang refuses it)
-    if (b == 0.0 || b < a * 0x1p-27) return a;  // b/a < 2^-27: √(a² + b²) rounds to a
-    if (a > 0x1p450) a *= 0x1p-600, b *= 0x1p-600, scale = 0x1p600;  // exact: b > 2^423
-    else a *= 0x1p600, b *= 0x1p600, scale = 0x1p-600;                // exact: a < 2^-423
-  }
-  // h = √(a² + b²) rounded, then one Newton step h − (h² − a² − b²)/(2h), where the residual is
-  // written (Borges) from δ = h − b (exact when h ≤ 2b) or δ = h − a (exact: a ≤ h ≤ √2 a) as
-  // a(2δ − a) + δ(δ − 2(a − b)) or 2δ(a − 2b) + (4δ − b)b + δ², so that no term cancels badly
+namespace detail {
+
+// √(a² + b²) as h + correction for a ≥ b > 0 with a ≤ 2^450, b ≥ 2^-450, b/a ≥ 2^-27: h rounded,
+// then one Newton step h − (h² − a² − b²)/(2h), where the residual is written (Borges) from
+// δ = h − b (exact when h ≤ 2b) or δ = h − a (exact: a ≤ h ≤ √2 a) as a(2δ − a) + δ(δ − 2(a − b))
+// or 2δ(a − 2b) + (4δ − b)b + δ², so that no term cancels badly.
+constexpr two_term<double> hypot_parts(double a, double b) noexcept {
   const double h = math::sqrt(a * a + b * b);
   const double d1 = h - b, r1 = a * (2.0 * d1 - a) + (d1 - 2.0 * (a - b)) * d1;
   const double d2 = h - a, r2 = 2.0 * d2 * (a - 2.0 * b) + ((4.0 * d2 - b) * b + d2 * d2);
   const std::uint64_t use_r1 = -std::uint64_t(h <= 2.0 * b);  // a select by mask: GCC would branch
   const double residual = from_bits<double>((to_bits(r1) & use_r1) | (to_bits(r2) & ~use_r1));
-  const double correction = -residual / (2.0 * h), r = h + correction;
-  if (scale < 1.0 && h < 0x1p-422) {
-    // A subnormal result: h + correction rounded once, to the multiples of 2^-1074 · 2^600
-    const double grid = 0x1p-474, h_rounded = (h + 0x1p-422) - 0x1p-422;
-    const double rest = (h - h_rounded) + correction;
-    const double q = rest > 0.5 * grid ? h_rounded + grid : rest < -0.5 * grid ? h_rounded - grid : h_rounded;
-    return q * scale;
+  return {h, -residual / (2.0 * h)};
+}
+
+// hypot off the common case: inf, NaN, 0, b/a < 2^-27, or operands to scale by 2^∓600 (out of
+// line, so that compilers inline the common case into loops)
+[[gnu::cold, gnu::noinline]] constexpr double hypot_uncommon(double x, double y, double a, double b) noexcept {
+  if (is_inf(x) || is_inf(y)) return std::numeric_limits<double>::infinity();
+  if (is_nan(x) || is_nan(y)) return is_nan(x) ? x : y;  // no arithmetic on a NaN (Clang refuses it)
+  if (b == 0.0 || b < a * 0x1p-27) return a;  // b/a < 2^-27: √(a² + b²) rounds to a
+  if (a > 0x1p450) {  // exact scaling: b > 2^423
+    const two_term<double> h = hypot_parts(a * 0x1p-600, b * 0x1p-600);
+    const double r = h.hi + h.lo;
+    // An overflow to inf is written out: GCC refuses one in constant evaluation
+    return r >= 0x1p424 ? std::numeric_limits<double>::infinity() : r * 0x1p600;
   }
-  // An overflow to inf is written out: GCC refuses one in constant evaluation
-  if (scale > 1.0 && r >= 0x1p424) return std::numeric_limits<double>::infinity();
-  return r * scale;
+  const two_term<double> h = hypot_parts(a * 0x1p600, b * 0x1p600);  // exact: a < 2^-423
+  if (h.hi >= 0x1p-422) return (h.hi + h.lo) * 0x1p-600;
+  // A subnormal result: h + correction rounded once, to the multiples of 2^-1074 · 2^600
+  const double grid = 0x1p-474, h_rounded = (h.hi + 0x1p-422) - 0x1p-422;
+  const double rest = (h.hi - h_rounded) + h.lo;
+  const double q = rest > 0.5 * grid ? h_rounded + grid : rest < -0.5 * grid ? h_rounded - grid : h_rounded;
+  return q * 0x1p-600;
+}
+
+}  // namespace detail
+
+/** √(x² + y²) without intermediate overflow or underflow, within 1 ulp (nearly always correctly
+ *  rounded). Method: Borges, "An Improved Algorithm for hypot(a, b)" (arXiv:1904.09481, 2019):
+ *  operands scaled by 2^∓600 when large or tiny, h = √(x² + y²) rounded, then one Newton step
+ *  h − (h² − x² − y²)/(2h) with the residual computed without cancellation and without FMA;
+ *  a subnormal result is rounded once. hypot(±inf, y) = +inf even for a NaN y; otherwise a NaN
+ *  gives NaN; hypot(x, ±0) = |x|. */
+constexpr double hypot(double x, double y) noexcept {
+  using namespace detail;
+  double a = abs(x), b = abs(y);
+  if (a < b) { const double t = a; a = b; b = t; }
+  // One test for the common case (false for inf, NaN and 0)
+  if (!(a <= 0x1p450 && b >= 0x1p-450 && b >= a * 0x1p-27)) return hypot_uncommon(x, y, a, b);
+  const two_term<double> h = hypot_parts(a, b);
+  return h.hi + h.lo;
 }
 
 /** √(x² + y²) for float, within 1 ulp: in double, where x² and y² are exact and cannot overflow,
