@@ -57,8 +57,10 @@ constexpr two_term<double> hypot_parts(double a, double b) noexcept {
  *  gives NaN; hypot(x, ±0) = |x|. */
 constexpr double hypot(double x, double y) noexcept {
   using namespace detail;
-  double a = abs(x), b = abs(y);
-  if (a < b) { const double t = a; a = b; b = t; }
+  // a = max(|x|, |y|), b = min: ordered as integers (NaN above inf), which compilers do not
+  // turn into a slow vector shuffle
+  const bits_t<double> bx = to_bits(x) & ~sign_mask<double>, by = to_bits(y) & ~sign_mask<double>;
+  const double a = from_bits<double>(bx < by ? by : bx), b = from_bits<double>(bx < by ? bx : by);
   // One test for the common case (false for inf, NaN and 0)
   if (!(a <= 0x1p450 && b >= 0x1p-450 && b >= a * 0x1p-27)) return hypot_uncommon(x, y, a, b);
   const two_term<double> h = hypot_parts(a, b);
