@@ -1,6 +1,6 @@
-// hamilton/math/sqrt.hpp: sqrt and hypot for float and double, correctly rounded sqrt.
+// hamilton/math/sqrt.hpp: sqrt for float and double, correctly rounded.
 // Layer 3: standard headers and math/detail only. At compile time, and on targets without a
-// square-root instruction, sqrt is computed bit by bit in integers; at run time on x86-64,
+// square-root instruction, sqrt is Newton's iteration with an exact rounding test; at run time on x86-64,
 // AArch64 and ARM with a VFP it is the instruction, which is also correctly rounded: same bits.
 #pragma once
 
@@ -14,33 +14,56 @@
 namespace hamilton::math {
 
 namespace detail {
-// Correctly rounded √x for finite x > 0, by the restoring shift-and-subtract method (as in
-// fdlibm's e_sqrt.c, here on one 64-bit word): one result bit an iteration, 54 iterations.
-constexpr double sqrt_bitwise(double x) noexcept {
-  std::uint64_t m = to_bits(x) & mantissa_mask<double>;
-  int e = exponent_field(x);
-  if (e == 0) {  // subnormal: normalize
-    const int shift = std::countl_zero(m) - 11;
-    m <<= shift;
-    e = 1 - shift;
-  } else {
-    m |= std::uint64_t(1) << 52;
+// The exact sign of m − a·b, for a·b within a factor of 2 of m and no overflow or underflow:
+// a·b = p + e exactly (Dekker's product), and m − p is exact (Sterbenz), so compare it with e.
+constexpr bool exceeds_product(double m, double a, double b) noexcept {
+  const two_term<double> ab = two_product(a, b);
+  return m - ab.hi > ab.lo;
+}
+
+// Correctly rounded √x for finite x > 0, in straight-line double arithmetic (a few dozen
+// constant-evaluation steps): x = m 4^k with m in [1, 4) (exactly, in the bits), a linear start
+// within 3% (2⁻⁵), four Newton steps y ← (y + m/y)/2 to within an ulp, then Tuckerman's test
+// (y is √m correctly rounded iff prev(y)·y < m ≤ y·next(y), the products exact) moves y to the
+// correctly rounded value (in 128-bit integers where the compiler has them); the result is
+// y 2^k, exactly.
+constexpr double sqrt_newton(double x) noexcept {
+  std::uint64_t mantissa = to_bits(x) & mantissa_mask<double>;
+  int e = exponent_field(x) - 1023;
+  if (e == -1023) {  // subnormal: normalize the mantissa
+    const int shift = std::countl_zero(mantissa) - 11;
+    mantissa = (mantissa << shift) & mantissa_mask<double>;
+    e = -1022 - shift;
   }
-  e -= 1023 + 52;              // x = m 2^e, m in [2^52, 2^53)
-  if (e & 1) { m <<= 1; --e; } // even exponent: m in [2^52, 2^54)
-  // q = floor(√(m 2^54)) in [2^53, 2^54); the remainder is non-zero when √ is inexact.
-  std::uint64_t rem = m << 1, q = 0, s = 0;
-  for (std::uint64_t bit = std::uint64_t(1) << 53; bit != 0; bit >>= 1) {
-    const std::uint64_t t = s + bit;
-    if (t <= rem) { s = t + bit; rem -= t; q += bit; }
-    rem <<= 1;
+  const int odd = e & 1;  // x = 1.f 2^e = m 4^k with m = 1.f 2^odd
+  const int k = (e - odd) / 2;
+  const double m = from_bits<double>(mantissa | (std::uint64_t(1023 + odd) << 52));
+  double y = 0.684 + 0.344 * m;
+  y = 0.5 * (y + m / y);
+  y = 0.5 * (y + m / y);
+  y = 0.5 * (y + m / y);
+  y = 0.5 * (y + m / y);
+  y = y < 1.0 ? 1.0 : y < 2.0 ? y : 0x1.fffffffffffffp0;  // √m is in [1, 2)
+#if defined(__SIZEOF_INT128__)
+  // In integers, y = Y 2⁻⁵² and m = M 2⁻⁵²: Y is √m correctly rounded iff
+  // (Y − ½)² < M 2⁵² < (Y + ½)², that is −Y < D ≤ Y with D = M 2⁵² − Y² (no ties exist).
+  __extension__ typedef __int128 wide;
+  const wide big_m = wide((mantissa | (std::uint64_t(1) << 52)) << odd) << 52;
+  std::int64_t big_y = std::int64_t((to_bits(y) & mantissa_mask<double>) | (std::uint64_t(1) << 52));
+  for (int round = 0; round < 2; ++round) {
+    const wide d = big_m - wide(big_y) * wide(big_y);
+    big_y += d > wide(big_y) ? 1 : d <= -wide(big_y) ? -1 : 0;
   }
-  // Round to nearest even on the 54th bit, with the remainder as the sticky bit.
-  std::uint64_t r = q >> 1;
-  if ((q & 1) && (rem != 0 || (r & 1))) ++r;
-  // √x = r 2^(e/2 − 26), r in [2^52, 2^53]; adding r carries a rounded-up 2^53 into the exponent.
-  const int biased = e / 2 - 26 + 52 + 1023;
-  return from_bits<double>((std::uint64_t(biased - 1) << 52) + r);
+  return from_bits<double>(std::uint64_t(big_y) + (std::uint64_t(std::int64_t(k) + 1022) << 52));
+#else
+  // Without 128-bit integers, the same test in Dekker's exact products.
+  for (int round = 0; round < 2; ++round) {
+    const double below = from_bits<double>(to_bits(y) - 1), above = from_bits<double>(to_bits(y) + 1);
+    if (!exceeds_product(m, below, y)) y = below;
+    else if (exceeds_product(m, y, above)) y = above;
+  }
+  return from_bits<double>(to_bits(y) + (std::uint64_t(std::int64_t(k)) << 52));
+#endif
 }
 
 // NaN, ±0, +inf and x < 0, without arithmetic (constant evaluation refuses arithmetic on NaN).
@@ -68,7 +91,7 @@ constexpr double sqrt(double x) noexcept {
     return r;
 #endif
   }
-  return detail::sqrt_bitwise(x);
+  return detail::sqrt_newton(x);
 }
 
 /** √x, correctly rounded (√ in double is, and rounding it to float is exact-enough: 53 ≥ 2·24 + 2). */
@@ -89,7 +112,7 @@ constexpr float sqrt(float x) noexcept {
     return r;
 #endif
   }
-  return float(detail::sqrt_bitwise(double(x)));
+  return float(detail::sqrt_newton(double(x)));
 }
 
 }  // namespace hamilton::math
