@@ -5,7 +5,7 @@ project(hamilton VERSION 0.1.0 LANGUAGES CXX
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-option(HAMILTON_BUILD_TESTS "Build the Catch2/RapidCheck tests (needs Catch2, RapidCheck, Eigen, CGAL)" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_TESTS "Build the Catch2/RapidCheck tests (needs Catch2, RapidCheck, Eigen, CGAL, MPFR)" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_PROOFS "Build the static_assert proofs and the compile-fail checks" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_BENCH "Build the benchmarks and the accuracy report (needs Google Benchmark, MPFR)" ${PROJECT_IS_TOP_LEVEL})
