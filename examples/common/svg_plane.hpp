@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "svg.hpp"
+
 namespace example {
 
 /** A point of the plane, re + im i, with the text written beside it. */
@@ -94,25 +96,8 @@ class plane_plot {
   double px(double re) const { return size_ / 2.0 + re * scale(); }
   double py(double im) const { return size_ / 2.0 - im * scale(); }
 
-  static std::string num(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", v);
-    std::string s = text;
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-    return s == "-0" ? "0" : s;
-  }
-  static std::string escape(const std::string& text) {
-    std::string s;
-    for (char c : text) {
-      if (c == '&') s += "&amp;";
-      else if (c == '<') s += "&lt;";
-      else if (c == '>') s += "&gt;";
-      else if (c == '"') s += "&quot;";
-      else s += c;
-    }
-    return s;
-  }
+  static std::string num(double v) { return svg::num(v); }
+  static std::string escape(const std::string& text) { return svg::escape(text); }
   static std::string text(double x, double y, const std::string& content, const char* anchor,
                           const std::string& attributes = "") {
     return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" text-anchor=\"" + anchor + "\"" + attributes + ">" +
