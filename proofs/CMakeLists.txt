@@ -1,5 +1,5 @@
-# Proofs: static_assert only, one file per header, built by every plain build (never
-# EXCLUDE_FROM_ALL), so a failing proof fails the build.
+# Proofs: static_assert only, one file per header, built by every plain build (never left out
+# of the default target), so a failing proof fails the build.
 add_library(hamilton_proofs OBJECT
   concepts.cpp rational.cpp complex.cpp quaternion.cpp rotation.cpp std_complex.cpp
   math_table.cpp axis_angle.cpp functions.cpp)
