@@ -97,18 +97,27 @@ namespace detail {
 template<class T> constexpr bool is_zero(const quaternion<T>& q) {
   return bool(q.w == T(0)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
-// q⁻¹ for q != 0. Exact scalars: q̄ / |q|². Floating point: scaled first by the largest
-// component m, q⁻¹ = (q/m)̄ / |q/m|² / m, so that |q|² neither overflows nor underflows
-// (|q/m|² is in [1, 4]) and a subnormal m is divided by last.
+// For floating point, the k that puts q's largest component in [1, 2) (0 when it is zero, inf
+// or NaN), so that s = q 2^k, computed exactly (but for components 2^1000 times smaller than
+// the largest), has |s|² in [1, 4]: it neither overflows nor underflows.
+template<class T> constexpr int unit_exponent(const quaternion<T>& q) {
+  const T m = largest_magnitude(q.w, q.x, q.y, q.z);
+  return math::detail::is_finite(m) && m != T(0) ? unit_scale_shift(m) : 0;
+}
+template<class T> constexpr quaternion<T> scaled(const quaternion<T>& q, int k) {
+  return {scaled_by(q.w, k), scaled_by(q.x, k), scaled_by(q.y, k), scaled_by(q.z, k)};
+}
+// q⁻¹ for q != 0. Exact scalars: q̄ / |q|². Floating point: q⁻¹ = (s̄ / |s|²) 2^k with
+// s = q 2^k as above, rounded once more only if the result is subnormal.
 template<class T> constexpr quaternion<T> unchecked_inverse(const quaternion<T>& q) {
   if constexpr (is_exact_scalar<T>) {
     const T n = squared_norm(q);
     return {T(q.w / n), T(-q.x / n), T(-q.y / n), T(-q.z / n)};
   } else {
-    const T m = largest_magnitude(q.w, q.x, q.y, q.z);
-    const quaternion<T> s{q.w / m, q.x / m, q.y / m, q.z / m};
+    const int k = unit_exponent(q);
+    const quaternion<T> s = scaled(q, k);
     const T n = squared_norm(s);
-    return {s.w / n / m, -s.x / n / m, -s.y / n / m, -s.z / n / m};
+    return scaled(quaternion<T>{s.w / n, -s.x / n, -s.y / n, -s.z / n}, k);
   }
 }
 }  // namespace detail
@@ -149,8 +158,7 @@ namespace detail {
 // s / |s| for s = q 2^k, the power of two that keeps |s| finite and of full precision when |q|
 // would overflow or be subnormal (k = 0 otherwise, the plain q / |q|).
 template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
-  const int k = normalizing_exponent(largest_magnitude(q.w, q.x, q.y, q.z));
-  const quaternion<T> s{scaled_by(q.w, k), scaled_by(q.x, k), scaled_by(q.y, k), scaled_by(q.z, k)};
+  const quaternion<T> s = scaled(q, normalizing_exponent(largest_magnitude(q.w, q.x, q.y, q.z)));
   const T n = norm(s);
   return {s.w / n, s.x / n, s.y / n, s.z / n};
 }

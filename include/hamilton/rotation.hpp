@@ -53,15 +53,11 @@ template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
 }
 
 namespace detail {
-// q scaled so that |q|² can be formed without overflow or underflow (floating point only; an
-// exact q is returned as is). The rotation of q/m is the rotation of q.
+// q scaled by an exact power of two so that |q|² can be formed without overflow or underflow
+// (floating point only; an exact q is returned as is). Its rotation is q's.
 template<class T> constexpr quaternion<T> rescaled(const quaternion<T>& q) {
-  if constexpr (is_exact_scalar<T>) {
-    return q;
-  } else {
-    const T m = largest_magnitude(q.w, q.x, q.y, q.z);
-    return {q.w / m, q.x / m, q.y / m, q.z / m};
-  }
+  if constexpr (is_exact_scalar<T>) return q;
+  else return scaled(q, unit_exponent(q));
 }
 }  // namespace detail
 

@@ -64,6 +64,10 @@ struct spread {
   double lo, hi;
   int e_lo, e_hi;
 };
+// lo..hi together with magnitudes over F's whole exponent range, subnormals included.
+template<class F> constexpr spread all_magnitudes(double lo, double hi) {
+  return sizeof(F) == 8 ? spread{lo, hi, -1074, 1023} : spread{lo, hi, -149, 127};
+}
 template<class F> constexpr std::array<F, table_size> make_inputs(spread s, std::uint64_t seed) {
   std::array<F, table_size> v{};
   rng r{seed};

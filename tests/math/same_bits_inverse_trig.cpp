@@ -7,13 +7,11 @@
 
 namespace {
 namespace hm = hamilton::math;
+using same_bits::all_magnitudes;
 using same_bits::make_inputs;
 using same_bits::spread;
 using same_bits::table_size;
 
-template<class F> constexpr spread all_magnitudes(double lo, double hi) {
-  return sizeof(F) == 8 ? spread{lo, hi, -1074, 1023} : spread{lo, hi, -149, 127};
-}
 // |x| up to 2 (half of them outside the domain of asin and acos: NaN)
 constexpr spread unit_spread{-1, 1, -60, 0};
 

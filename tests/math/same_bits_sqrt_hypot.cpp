@@ -7,13 +7,10 @@
 
 namespace {
 namespace hm = hamilton::math;
+using same_bits::all_magnitudes;
 using same_bits::make_inputs;
-using same_bits::spread;
 using same_bits::table_size;
 
-template<class F> constexpr spread all_magnitudes(double lo, double hi) {
-  return sizeof(F) == 8 ? spread{lo, hi, -1074, 1023} : spread{lo, hi, -149, 127};
-}
 
 template<class F> struct sqrt_case {
   static constexpr std::array<F, table_size> a = make_inputs<F>(all_magnitudes<F>(0, 1e6), 11), b{};

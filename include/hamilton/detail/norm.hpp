@@ -10,6 +10,14 @@
 
 namespace hamilton {
 namespace detail {
+// The k for which m 2^k is in [1, 2), for a finite normal m > 0 (for a subnormal m, a k that
+// makes it normal and at least 2).
+template<class T> constexpr int unit_scale_shift(const T& m) {
+  namespace fp = math::detail;
+  const int e = fp::exponent_field(m) - fp::ieee<T>::bias;
+  return e < 1 - fp::ieee<T>::bias ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : -e;
+}
+
 // |q| = √(a² + b² + c² + d²): the plain form where the largest component m is safely in range,
 // else with the components scaled by a power of two (exactly) so that the squares neither
 // overflow nor underflow. An infinite component gives +inf, else a NaN gives NaN, with no
@@ -23,8 +31,7 @@ template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const 
   if (m == T(0)) return T(0);
   const int e = fp::exponent_field(m) - fp::ieee<T>::bias;
   if (e > -limit && e < limit) return math::sqrt(a * a + b * b + c * c + d * d);
-  // m 2^shift is in [1, 2) for a normal m, and at least 2 for a subnormal one.
-  const int shift = e < 1 - fp::ieee<T>::bias ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : -e;
+  const int shift = unit_scale_shift(m);
   const T sa = fp::scale_by_power_of_two(a, shift), sb = fp::scale_by_power_of_two(b, shift),
           sc = fp::scale_by_power_of_two(c, shift), sd = fp::scale_by_power_of_two(d, shift);
   return fp::scale_by_power_of_two(math::sqrt(sa * sa + sb * sb + sc * sc + sd * sd), -shift);
