@@ -153,7 +153,7 @@ TEST_CASE("inverse(quaternion<double>{}) calls the handler once and returns") {
   precondition_counter counter;
   const quaternion<double> r = inverse(quaternion<double>{});
   CHECK(counter.count() == 1);
-  CHECK(contains(counter.last(), "the quaternion is not zero"));
+  CHECK(contains(counter.last(), "inverse: the quaternion is zero"));
   (void)r;
 }
 
@@ -163,7 +163,7 @@ TEST_CASE("p / zero quaternion calls the handler once, for any quaternion<double
     precondition_counter counter;
     (void)(p / quaternion<double>::zero());
     RC_ASSERT(counter.count() == 1);
-    RC_ASSERT(contains(counter.last(), "the divisor is not zero"));
+    RC_ASSERT(contains(counter.last(), "operator/: the quaternion divisor is zero"));
   });
 }
 
@@ -171,10 +171,10 @@ TEST_CASE("inverse(complex<double>{}) and c / complex zero call the handler once
   precondition_counter counter;
   (void)inverse(complex<double>{});
   CHECK(counter.take() == 1);
-  CHECK(contains(counter.last(), "the complex number is not zero"));
+  CHECK(contains(counter.last(), "inverse: the complex number is zero"));
   (void)(complex<double>{3, 4} / complex<double>{});
   CHECK(counter.take() == 1);
-  CHECK(contains(counter.last(), "the divisor is not zero"));
+  CHECK(contains(counter.last(), "operator/: the complex divisor is zero"));
 }
 
 TEST_CASE("rotate and to_matrix of a non-unit rational quaternion call the handler once") {
@@ -185,7 +185,7 @@ TEST_CASE("rotate and to_matrix of a non-unit rational quaternion call the handl
     precondition_counter counter;
     (void)rotate(q, v);
     RC_ASSERT(counter.take() == 1);
-    RC_ASSERT(contains(counter.last(), "the quaternion is a unit quaternion"));
+    RC_ASSERT(contains(counter.last(), "rotate: q is not a unit quaternion"));
     (void)to_matrix(q);
     RC_ASSERT(counter.take() == 1);
   });
@@ -209,7 +209,7 @@ TEST_CASE("to_complex of a quaternion with a j or k part calls the handler once"
     precondition_counter counter;
     (void)to_complex(q);
     RC_ASSERT(counter.count() == 1);
-    RC_ASSERT(contains(counter.last(), "the quaternion lies in the 1-i plane"));
+    RC_ASSERT(contains(counter.last(), "to_complex: the quaternion has a j or k part"));
   });
 }
 
@@ -273,16 +273,16 @@ TEST_CASE("rational overflow and division by zero call the handler exactly once 
     const char* message;
   };
   const overflow_case cases[] = {
-      {"rational(INT64_MAX) + 1", [] { return rational(int64_max) + 1; }, "fits in 64 bits"},
-      {"rational(INT64_MIN) - 1", [] { return rational(int64_min) - 1; }, "fits in 64 bits"},
-      {"rational(INT64_MAX) * 2", [] { return rational(int64_max) * 2; }, "fits in 64 bits"},
-      {"rational(1, INT64_MAX) * rational(1, 2)", [] { return rational(1, int64_max) * rational(1, 2); }, "fits in 64 bits"},
-      {"-rational(INT64_MIN)", [] { return -rational(int64_min); }, "fits in 64 bits"},
-      {"rational(INT64_MIN, -1)", [] { return rational(int64_min, -1); }, "fits in 64 bits"},
-      {"rational(1) / rational(INT64_MIN)", [] { return rational(1) / rational(int64_min); }, "fits in 64 bits"},
-      {"rational(2^63 as uint64_t)", [] { return rational(std::uint64_t(1) << 63); }, "the integer fits in 64 bits"},
-      {"rational(1, 0)", [] { return rational(1, 0); }, "the denominator is not zero"},
-      {"rational(1) / rational(0)", [] { return rational(1) / rational(0); }, "the divisor is not zero"},
+      {"rational(INT64_MAX) + 1", [] { return rational(int64_max) + 1; }, "does not fit in 64 bits"},
+      {"rational(INT64_MIN) - 1", [] { return rational(int64_min) - 1; }, "does not fit in 64 bits"},
+      {"rational(INT64_MAX) * 2", [] { return rational(int64_max) * 2; }, "does not fit in 64 bits"},
+      {"rational(1, INT64_MAX) * rational(1, 2)", [] { return rational(1, int64_max) * rational(1, 2); }, "does not fit in 64 bits"},
+      {"-rational(INT64_MIN)", [] { return -rational(int64_min); }, "does not fit in 64 bits"},
+      {"rational(INT64_MIN, -1)", [] { return rational(int64_min, -1); }, "does not fit in 64 bits"},
+      {"rational(1) / rational(INT64_MIN)", [] { return rational(1) / rational(int64_min); }, "does not fit in 64 bits"},
+      {"rational(2^63 as uint64_t)", [] { return rational(std::uint64_t(1) << 63); }, "the integer does not fit in 64 bits"},
+      {"rational(1, 0)", [] { return rational(1, 0); }, "the denominator is zero"},
+      {"rational(1) / rational(0)", [] { return rational(1) / rational(0); }, "division by zero"},
   };
   for (const overflow_case& c : cases) {
     CAPTURE(c.what);
@@ -290,7 +290,7 @@ TEST_CASE("rational overflow and division by zero call the handler exactly once 
     const rational r = c.run();
     CHECK(counter.count() == 1);
     CHECK(contains(counter.last(), c.message));
-    CHECK(r.denominator() != 0);  // a defined value, even if meaningless
+    CHECK(r == 0);  // the documented value after a returned handler
   }
   // And the neighbours that fit call nothing.
   precondition_counter counter;
@@ -318,7 +318,7 @@ template<class F> void normalize_of_zero_calls_the_handler_once() {
   precondition_counter counter;
   (void)normalize(zero);
   RC_ASSERT(counter.count() == 1);
-  RC_ASSERT(contains(counter.last(), "the quaternion is not zero"));
+  RC_ASSERT(contains(counter.last(), "normalize: the quaternion is zero"));
 }
 
 template<class F> void from_axis_angle_with_a_zero_axis_calls_the_handler_once() {
@@ -327,7 +327,7 @@ template<class F> void from_axis_angle_with_a_zero_axis_calls_the_handler_once()
   precondition_counter counter;
   (void)hamilton::from_axis_angle(axis, theta);
   RC_ASSERT(counter.count() == 1);
-  RC_ASSERT(contains(counter.last(), "the rotation axis is not zero"));
+  RC_ASSERT(contains(counter.last(), "axis"));
 }
 
 // One call even when both are non-unit: slerp checks both in one precondition.
@@ -340,7 +340,7 @@ template<class F> void slerp_of_non_unit_quaternions_calls_the_handler_once() {
   precondition_counter counter;
   (void)slerp(p, q, t);
   RC_ASSERT(counter.count() == 1);
-  RC_ASSERT(contains(counter.last(), "the quaternions are unit quaternions"));
+  RC_ASSERT(contains(counter.last(), "slerp: "));
 }
 
 template<class F> void slerp_of_unit_quaternions_calls_nothing() {

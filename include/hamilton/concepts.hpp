@@ -16,9 +16,11 @@ template<class T>
 inline constexpr bool enable_field_scalar =
     !(std::numeric_limits<T>::is_specialized && std::numeric_limits<T>::is_integer);
 
-/** Opt-in to `real_field_scalar` for an ordered field with sqrt and sin (fixed point, later). */
+/** Opt-in to `real_field_scalar`: an ordered field for which hamilton::math has sqrt, sin, atan2
+ *  and the rest. `float` and `double` only; `long double` is not supported (hamilton::math has no
+ *  long double functions), so `normalize(quaternion<long double>)` does not compile. */
 template<class T>
-inline constexpr bool enable_real_field_scalar = std::floating_point<T>;
+inline constexpr bool enable_real_field_scalar = std::same_as<T, float> || std::same_as<T, double>;
 
 /** A commutative ring with unity: `+ - *`, unary `-`, `T(0)`, `T(1)`, `==`.
  *  `int`, `long long`, `double`, `rational`, `CGAL::Exact_rational`; not `bool` nor pointers. */
@@ -42,8 +44,11 @@ concept field_scalar = ring_scalar<T> && enable_field_scalar<T> && requires(cons
 template<class T>
 concept real_field_scalar = field_scalar<T> && std::totally_ordered<T> && enable_real_field_scalar<T>;
 
-/** A scalar whose arithmetic is exact, so that `squared_norm(q) == 1` can be checked as is. */
+/** A scalar whose arithmetic is exact, so that `squared_norm(q) == 1` can be checked as is:
+ *  `std::numeric_limits<T>::is_exact` where it is specialized (GMP, Boost.Multiprecision and
+ *  CGAL specialize it, so `cpp_bin_float_quad` is not exact), else any non-floating type. */
 template<class T>
-inline constexpr bool is_exact_scalar = !std::floating_point<T>;
+inline constexpr bool is_exact_scalar =
+    std::numeric_limits<T>::is_specialized ? std::numeric_limits<T>::is_exact : !std::floating_point<T>;
 
 }  // namespace hamilton

@@ -2,6 +2,7 @@
 // abs, arg, polar; exp, log, pow, sqrt. Layer 7: includes complex.hpp, quaternion.hpp, math/.
 #pragma once
 
+#include <concepts>
 #include <limits>
 #include <type_traits>
 
@@ -19,6 +20,28 @@
 namespace hamilton {
 
 namespace detail {
+// a^n for an integer n by repeated squaring, squaring no further than the top bit of |n| (so an
+// integer power overflows only when the result does). n < 0 inverts a first, over a field.
+template<class T, class A, class I> constexpr A integer_power(A a, I n) {
+  using U = std::make_unsigned_t<I>;
+  U m = static_cast<U>(n);
+  if (n < 0) {
+    m = static_cast<U>(U(0) - m);
+    if constexpr (field_scalar<T>) {
+      a = inverse(a);
+    } else {
+      HAMILTON_EXPECTS(n >= 0, "pow: a negative exponent over a ring (integers have no inverse)");
+      return A::zero();
+    }
+  }
+  A r = A::one();
+  while (m != 0) {
+    if (m & 1U) r = r * a;
+    m = static_cast<U>(m >> 1);
+    if (m != 0) a = a * a;
+  }
+  return r;
+}
 // (a + b)/2 for a, b ≥ 0, halving first where the sum could overflow.
 template<class T> constexpr T half_sum(const T& a, const T& b) {
   return b > std::numeric_limits<T>::max() / T(4) ? a / T(2) + b / T(2) : (a + b) / T(2);
@@ -48,13 +71,14 @@ template<real_field_scalar T> constexpr complex<T> sqrt(const complex<T>& z) {
   if (!(z.re < T(0))) return {t, z.im / (T(2) * t)};
   return {math::detail::abs(z.im) / (T(2) * t), math::detail::copy_sign(t, z.im)};
 }
-/** z^n for an integer n ≥ 0, by repeated squaring: exact over an exact ring
- *  (`pow(complex<int>{0, 1}, 4) == 1`). */
-template<ring_scalar T> constexpr complex<T> pow(complex<T> z, unsigned n) {
-  complex<T> r = complex<T>::one();
-  for (; n != 0; n >>= 1, z = z * z)
-    if (n & 1) r = r * z;
-  return r;
+/** z^n for an integer n, by repeated squaring: exact over an exact ring
+ *  (`pow(complex<int>{0, 1}, 4) == 1`). A negative n is (z⁻¹)^|n| over a field
+ *  (`pow(complex<double>{0, 2}, -1)` is −0.5i); over a ring (integers), where there is no inverse,
+ *  n ≥ 0 is a precondition (if a handler returns: zero). Precondition over a field for n < 0:
+ *  z != 0, as for `inverse`. */
+template<ring_scalar T, std::integral I> requires(!std::same_as<I, bool>)
+constexpr complex<T> pow(const complex<T>& z, I n) {
+  return detail::integer_power<T>(z, n);
 }
 /** The principal z^w = e^(w log z); 0^w is 0. */
 template<real_field_scalar T> constexpr complex<T> pow(const complex<T>& z, const complex<T>& w) {
@@ -91,12 +115,13 @@ template<real_field_scalar T> constexpr quaternion<T> pow(const quaternion<T>& q
   if (detail::is_zero(q)) return quaternion<T>::zero();
   return exp(log(q) * t);
 }
-/** q^n for an integer n ≥ 0, by repeated squaring: exact over an exact ring. */
-template<ring_scalar T> constexpr quaternion<T> pow(quaternion<T> q, unsigned n) {
-  quaternion<T> r = quaternion<T>::one();
-  for (; n != 0; n >>= 1, q = q * q)
-    if (n & 1) r = r * q;
-  return r;
+/** q^n for an integer n, by repeated squaring: exact over an exact ring. A negative n is
+ *  (q⁻¹)^|n| over a field (`pow(q, -1) == inverse(q)`); over a ring (integers), where there is no
+ *  inverse, n ≥ 0 is a precondition (if a handler returns: zero). Precondition over a field for
+ *  n < 0: q != 0, as for `inverse`. */
+template<ring_scalar T, std::integral I> requires(!std::same_as<I, bool>)
+constexpr quaternion<T> pow(const quaternion<T>& q, I n) {
+  return detail::integer_power<T>(q, n);
 }
 /** The principal √q, with w ≥ 0, as for complex numbers in the plane of 1 and v̂:
  *  t = √((|w| + |q|)/2), then t + v/(2t) for w ≥ 0, or |v|/(2t) + v̂ t for w < 0; the square

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "concepts.hpp"
+#include "detail/scalar.hpp"
 #include "vector.hpp"
 
 namespace hamilton {
@@ -50,10 +51,14 @@ template<ring_scalar T> constexpr mat3<T> operator*(const mat3<T>& a, const mat3
     for (std::size_t c = 0; c < 3; ++c) p.m[r][c] = dot(row(a, r), column(b, c));
   return p;
 }
-template<ring_scalar T> constexpr mat3<T> operator*(const mat3<T>& a, const std::type_identity_t<T>& s) {
-  return mat3<T>::from_rows(row(a, 0) * s, row(a, 1) * s, row(a, 2) * s);
+// With a scalar: mixed types compute in the wider one, as for vectors.
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr mat3<detail::mixed_scalar_t<T, U>> operator*(const mat3<T>& a, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return mat3<C>::from_rows(row(a, 0) * s, row(a, 1) * s, row(a, 2) * s);
 }
-template<ring_scalar T> constexpr mat3<T> operator*(const std::type_identity_t<T>& s, const mat3<T>& a) { return a * s; }
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr mat3<detail::mixed_scalar_t<T, U>> operator*(const U& s, const mat3<T>& a) { return a * s; }
 template<ring_scalar T> constexpr mat3<T> operator+(const mat3<T>& a, const mat3<T>& b) {
   return mat3<T>::from_rows(row(a, 0) + row(b, 0), row(a, 1) + row(b, 1), row(a, 2) + row(b, 2));
 }

@@ -3,6 +3,8 @@
 // Layer 6: includes concepts.hpp, vector.hpp, complex.hpp, detail/scalar.hpp.
 #pragma once
 
+#include <concepts>
+#include <limits>
 #include <optional>
 #include <type_traits>
 
@@ -45,8 +47,9 @@ template<ring_scalar T> constexpr quaternion<T> pure(const vec3<T>& v) { return 
 template<ring_scalar T> constexpr bool operator==(const quaternion<T>& p, const quaternion<T>& q) {
   return bool(p.w == q.w) && bool(p.x == q.x) && bool(p.y == q.y) && bool(p.z == q.z);
 }
-template<ring_scalar T> constexpr bool operator==(const quaternion<T>& q, const std::type_identity_t<T>& s) {
-  return q == quaternion<T>{s, T(0), T(0), T(0)};
+template<ring_scalar T, detail::scalar_operand<T> U> constexpr bool operator==(const quaternion<T>& q, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return bool(C(q.w) == C(s)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
 
 // Ring operations
@@ -60,28 +63,78 @@ template<ring_scalar T> constexpr quaternion<T> operator-(const quaternion<T>& p
 }
 /** The Hamilton product, which does not commute: `i * j == k`, `j * i == -k`.
  *  (p.w + p.v)(q.w + q.v) = p.w q.w − p.v·q.v + p.w q.v + q.w p.v + p.v × q.v. */
+//  In floating point the subtracted terms' factors are negated first (a − b c is a + (−b) c,
+//  the same bits): lanes that mix + and − let g++ 12's vectorizer fuse them into vfmaddsub even
+//  under -ffp-contract=off, which would change the bits. (Integers keep the plain form: −INT_MIN.)
 template<ring_scalar T> constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
-  return {T(p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z),
-          T(p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y),
-          T(p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x),
-          T(p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w)};
+  if constexpr (std::is_floating_point_v<T>) {
+    const T nx = -p.x, ny = -p.y, nz = -p.z;
+    return {p.w * q.w + nx * q.x + ny * q.y + nz * q.z,
+            p.w * q.x + p.x * q.w + p.y * q.z + nz * q.y,
+            p.w * q.y + nx * q.z + p.y * q.w + p.z * q.x,
+            p.w * q.z + p.x * q.y + ny * q.x + p.z * q.w};
+  } else {
+    return {T(p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z),
+            T(p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y),
+            T(p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x),
+            T(p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w)};
+  }
 }
 
-// With a real scalar, which commutes with every quaternion
-template<ring_scalar T> constexpr quaternion<T> operator+(const quaternion<T>& q, const std::type_identity_t<T>& s) { return {T(q.w + s), q.x, q.y, q.z}; }
-template<ring_scalar T> constexpr quaternion<T> operator+(const std::type_identity_t<T>& s, const quaternion<T>& q) { return {T(s + q.w), q.x, q.y, q.z}; }
-template<ring_scalar T> constexpr quaternion<T> operator-(const quaternion<T>& q, const std::type_identity_t<T>& s) { return {T(q.w - s), q.x, q.y, q.z}; }
-template<ring_scalar T> constexpr quaternion<T> operator-(const std::type_identity_t<T>& s, const quaternion<T>& q) { return {T(s - q.w), T(-q.x), T(-q.y), T(-q.z)}; }
-template<ring_scalar T> constexpr quaternion<T> operator*(const quaternion<T>& q, const std::type_identity_t<T>& s) {
-  return {T(q.w * s), T(q.x * s), T(q.y * s), T(q.z * s)};
+namespace detail {
+/** q with each component converted to C: the widening step of mixed arithmetic. */
+template<class C, class T> constexpr quaternion<C> widen(const quaternion<T>& q) {
+  if constexpr (std::is_same_v<C, T>) return q;
+  else return {C(q.w), C(q.x), C(q.y), C(q.z)};
 }
-template<ring_scalar T> constexpr quaternion<T> operator*(const std::type_identity_t<T>& s, const quaternion<T>& q) {
-  return {T(s * q.w), T(s * q.x), T(s * q.y), T(s * q.z)};
+}  // namespace detail
+
+// With a real scalar s, which commutes with every quaternion. Mixed types compute in the wider
+// one: `0.5 + 1_i` is quaternion<double>{0.5, 1, 0, 0}; where that would narrow (a rational
+// quaternion times a double, int with unsigned) the expression does not compile.
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& q, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return {C(C(q.w) + C(s)), C(q.x), C(q.y), C(q.z)};
 }
-/** q / s. Precondition: s != 0. */
-template<field_scalar T> constexpr quaternion<T> operator/(const quaternion<T>& q, const std::type_identity_t<T>& s) {
-  HAMILTON_EXPECTS(!(s == T(0)), "the divisor is not zero");
-  return {T(q.w / s), T(q.x / s), T(q.y / s), T(q.z / s)};
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const U& s, const quaternion<T>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return {C(C(s) + C(q.w)), C(q.x), C(q.y), C(q.z)};
+}
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& q, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return {C(C(q.w) - C(s)), C(q.x), C(q.y), C(q.z)};
+}
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const U& s, const quaternion<T>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return {C(C(s) - C(q.w)), C(-C(q.x)), C(-C(q.y)), C(-C(q.z))};
+}
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& q, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  const C c(s);
+  return {C(C(q.w) * c), C(C(q.x) * c), C(C(q.y) * c), C(C(q.z) * c)};
+}
+template<ring_scalar T, detail::scalar_operand<T> U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const U& s, const quaternion<T>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  const C c(s);
+  return {C(c * C(q.w)), C(c * C(q.x)), C(c * C(q.y)), C(c * C(q.z))};
+}
+/** q / s. Precondition: s != 0 (if a handler returns: the IEEE quotients in floating point,
+ *  zero for exact scalars). */
+template<ring_scalar T, detail::scalar_operand<T> U>
+  requires field_scalar<detail::mixed_scalar_t<T, U>>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& q, const U& s) {
+  using C = detail::mixed_scalar_t<T, U>;
+  const C c(s);
+  if (!HAMILTON_CHECK(!(c == C(0)), "operator/: the quaternion's divisor is zero")) {
+    if constexpr (is_exact_scalar<C>) return quaternion<C>::zero();
+  }
+  return {C(C(q.w) / c), C(C(q.x) / c), C(C(q.y) / c), C(C(q.z) / c)};
 }
 
 /** q̄ = w − xi − yj − zk; `conjugate(p * q) == conjugate(q) * conjugate(p)`. */
@@ -97,7 +150,7 @@ namespace detail {
 template<class T> constexpr bool is_zero(const quaternion<T>& q) {
   return bool(q.w == T(0)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
-// For floating point, the k that puts q's largest component in [1, 2) (0 when it is zero, inf
+// For float and double, the k that puts q's largest component in [1, 2) (0 when it is zero, inf
 // or NaN), so that s = q 2^k, computed exactly (but for components 2^1000 times smaller than
 // the largest), has |s|² in [1, 4]: it neither overflows nor underflows.
 template<class T> constexpr int unit_exponent(const quaternion<T>& q) {
@@ -107,25 +160,76 @@ template<class T> constexpr int unit_exponent(const quaternion<T>& q) {
 template<class T> constexpr quaternion<T> scaled(const quaternion<T>& q, int k) {
   return {scaled_by(q.w, k), scaled_by(q.x, k), scaled_by(q.y, k), scaled_by(q.z, k)};
 }
-// q⁻¹ for q != 0. Exact scalars: q̄ / |q|². Floating point: q⁻¹ = (s̄ / |s|²) 2^k with
-// s = q 2^k as above, rounded once more only if the result is subnormal.
+template<class T> constexpr bool has_nan(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  return fp::is_nan(q.w) || fp::is_nan(q.x) || fp::is_nan(q.y) || fp::is_nan(q.z);
+}
+template<class T> constexpr bool has_inf(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  return fp::is_inf(q.w) || fp::is_inf(q.x) || fp::is_inf(q.y) || fp::is_inf(q.z);
+}
+template<class T> constexpr quaternion<T> all_nan() {
+  constexpr T n = std::numeric_limits<T>::quiet_NaN();
+  return {n, n, n, n};
+}
+// The direction of q's infinite components, as C's Annex G treats an infinite complex number:
+// ±1 where a component is ±inf, +0 or −0 (its sign) where it is finite.
+template<class T> constexpr quaternion<T> infinite_direction(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  const auto d = [](const T& c) { return fp::copy_sign(fp::is_inf(c) ? T(1) : T(0), c); };
+  return {d(q.w), d(q.x), d(q.y), d(q.z)};
+}
+// q⁻¹ for q != 0. Exact scalars (and other non-IEEE types): q̄ / |q|². float and double:
+// q⁻¹ = (s̄ / |s|²) 2^k with s = q 2^k as above, rounded once more only if the result is
+// subnormal; an infinite q (no NaN) has the inverse 0 (signed as q̄), as 1/inf; NaN gives NaN.
+template<class T> constexpr quaternion<T> inverse_of_non_finite(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  if (has_nan(q)) return all_nan<T>();
+  return {fp::copy_sign(T(0), q.w), fp::copy_sign(T(0), T(-q.x)), fp::copy_sign(T(0), T(-q.y)), fp::copy_sign(T(0), T(-q.z))};
+}
 template<class T> constexpr quaternion<T> unchecked_inverse(const quaternion<T>& q) {
-  if constexpr (is_exact_scalar<T>) {
+  if constexpr (!is_ieee_scalar<T>) {
     const T n = squared_norm(q);
     return {T(q.w / n), T(-q.x / n), T(-q.y / n), T(-q.z / n)};
   } else {
+    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) [[unlikely]] return inverse_of_non_finite(q);
     const int k = unit_exponent(q);
     const quaternion<T> s = scaled(q, k);
     const T n = squared_norm(s);
     return scaled(quaternion<T>{s.w / n, -s.x / n, -s.y / n, -s.z / n}, k);
   }
 }
+// p q⁻¹ = p q̄ / |q|² for q != 0: the product with the conjugate first, then one division a
+// component, so that nothing is rounded before the cancellation in the product. float and
+// double: p and q are first scaled by the powers of two that put their largest components in
+// [1, 2) (exactly), so that neither p q̄ nor |q|² overflows or underflows, and the quotient is
+// scaled back (rounded only if it is subnormal or overflows). An infinite q divides as its
+// inverse 0 multiplies; NaN gives NaN.
+template<class T> constexpr quaternion<T> unchecked_divide(const quaternion<T>& p, const quaternion<T>& q) {
+  if constexpr (!is_ieee_scalar<T>) {
+    const T n = squared_norm(q);
+    const quaternion<T> r = p * conjugate(q);
+    return {T(r.w / n), T(r.x / n), T(r.y / n), T(r.z / n)};
+  } else {
+    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) [[unlikely]] return p * inverse_of_non_finite(q);
+    const int k = unit_exponent(q), j = unit_exponent(p);
+    const quaternion<T> s = scaled(q, k);
+    const T n = squared_norm(s);
+    const quaternion<T> r = scaled(p, j) * conjugate(s);
+    return scaled(quaternion<T>{r.w / n, r.x / n, r.y / n, r.z / n}, k - j);
+  }
+}
 }  // namespace detail
 
 /** q⁻¹ = q̄ / |q|², so that `q * inverse(q) == 1`. Needs a field: `inverse(quaternion<int>)` does
- *  not compile. Precondition: q != 0; `try_inverse` is the checked form. */
+ *  not compile. Precondition: q != 0; `try_inverse` is the checked form (if a handler returns:
+ *  NaN components in floating point, zero for exact scalars). In floating point, huge and tiny
+ *  q work (scaled by a power of two), an infinite q (no NaN) inverts to 0 with the signs of q̄,
+ *  and a NaN component gives NaN components. */
 template<field_scalar T> constexpr quaternion<T> inverse(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  if (!HAMILTON_CHECK(!detail::is_zero(q), "inverse: the quaternion is zero")) {
+    if constexpr (is_exact_scalar<T>) return quaternion<T>::zero();
+  }
   return detail::unchecked_inverse(q);
 }
 /** q⁻¹, or nullopt when q == 0. */
@@ -133,41 +237,96 @@ template<field_scalar T> constexpr std::optional<quaternion<T>> try_inverse(cons
   if (detail::is_zero(q)) return std::nullopt;
   return detail::unchecked_inverse(q);
 }
-/** Right division p / q = p q⁻¹ (so `(p / q) * q == p`). Precondition: q != 0. */
+/** Right division p / q = p q⁻¹ (so `(p / q) * q == p`), computed as p q̄ / |q|²: one rounding
+ *  fewer than `p * inverse(q)`, within 4 eps |p / q| a component (tests/division.cpp).
+ *  Precondition: q != 0 (if a handler returns: NaN components in floating point, zero for exact
+ *  scalars). */
 template<field_scalar T> constexpr quaternion<T> operator/(const quaternion<T>& p, const quaternion<T>& q) {
-  HAMILTON_EXPECTS(!detail::is_zero(q), "the divisor is not zero");
-  return p * detail::unchecked_inverse(q);
+  if (!HAMILTON_CHECK(!detail::is_zero(q), "operator/: the quaternion divisor is zero")) {
+    if constexpr (is_exact_scalar<T>) return quaternion<T>::zero();
+  }
+  return detail::unchecked_divide(p, q);
 }
 /** s / q = s q⁻¹. Precondition: q != 0. */
-template<field_scalar T> constexpr quaternion<T> operator/(const std::type_identity_t<T>& s, const quaternion<T>& q) {
-  return quaternion<T>{s, T(0), T(0), T(0)} / q;
+template<ring_scalar T, detail::scalar_operand<T> U>
+  requires field_scalar<detail::mixed_scalar_t<T, U>>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const U& s, const quaternion<T>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return quaternion<C>{C(s), C(0), C(0), C(0)} / detail::widen<C>(q);
 }
 
+// Mixed algebras: a quaternion over T with one over U computes in the wider type (as above):
+// `1 + 2_i + 0.5_j` is a quaternion<double>.
+template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
+constexpr bool operator==(const quaternion<T>& p, const quaternion<U>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return detail::widen<C>(p) == detail::widen<C>(q);
+}
+template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& p, const quaternion<U>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return detail::widen<C>(p) + detail::widen<C>(q);
+}
+template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& p, const quaternion<U>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return detail::widen<C>(p) - detail::widen<C>(q);
+}
+template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& p, const quaternion<U>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return detail::widen<C>(p) * detail::widen<C>(q);
+}
+template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U> && field_scalar<detail::mixed_scalar_t<T, U>>
+constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& p, const quaternion<U>& q) {
+  using C = detail::mixed_scalar_t<T, U>;
+  return detail::widen<C>(p) / detail::widen<C>(q);
+}
+
+// Compound assignment keeps the left operand's type, so it takes only what mixes into that
+// type (`quaternion<int> q; q *= 0.5;` does not compile).
 template<ring_scalar T> constexpr quaternion<T>& operator+=(quaternion<T>& p, const quaternion<T>& q) { return p = p + q; }
 template<ring_scalar T> constexpr quaternion<T>& operator-=(quaternion<T>& p, const quaternion<T>& q) { return p = p - q; }
 /** p *= q is p = p * q: q multiplies on the right. */
 template<ring_scalar T> constexpr quaternion<T>& operator*=(quaternion<T>& p, const quaternion<T>& q) { return p = p * q; }
 template<field_scalar T> constexpr quaternion<T>& operator/=(quaternion<T>& p, const quaternion<T>& q) { return p = p / q; }
-template<ring_scalar T> constexpr quaternion<T>& operator*=(quaternion<T>& q, const std::type_identity_t<T>& s) { return q = q * s; }
+template<ring_scalar T, detail::scalar_operand<T> U> requires std::same_as<detail::mixed_scalar_t<T, U>, T>
+constexpr quaternion<T>& operator*=(quaternion<T>& q, const U& s) { return q = q * s; }
+template<field_scalar T, detail::scalar_operand<T> U> requires std::same_as<detail::mixed_scalar_t<T, U>, T>
+constexpr quaternion<T>& operator/=(quaternion<T>& q, const U& s) { return q = q / s; }
 
 // Norm and normalization, over a real field
-/** |q| = √(w² + x² + y² + z²), without overflow or underflow for huge or tiny q. */
+/** |q| = √(w² + x² + y² + z²), without overflow or underflow for huge or tiny q; +inf if a
+ *  component is infinite (even with a NaN, as C's hypot), else NaN if one is NaN. */
 template<real_field_scalar T> constexpr T norm(const quaternion<T>& q) { return detail::norm_of(q.w, q.x, q.y, q.z); }
 
 namespace detail {
+// The rare inputs of normalize: inf or NaN. NaN anywhere gives NaN; else the direction of the
+// infinite components (C's Annex G: an infinite value is a direction at infinity).
+template<class T> constexpr quaternion<T> normalize_non_finite(const quaternion<T>& q) {
+  if (has_nan(q)) return all_nan<T>();
+  const quaternion<T> d = infinite_direction(q);
+  const T n = math::sqrt(squared_norm(d));
+  return {d.w / n, d.x / n, d.y / n, d.z / n};
+}
 // s / |s| for s = q 2^k, the power of two that keeps |s| finite and of full precision when |q|
 // would overflow or be subnormal (k = 0 otherwise, the plain q / |q|).
 template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
-  const quaternion<T> s = scaled(q, normalizing_exponent(largest_magnitude(q.w, q.x, q.y, q.z)));
+  const T m = largest_magnitude(q.w, q.x, q.y, q.z);
+  if (!math::detail::is_finite(m)) [[unlikely]] return normalize_non_finite(q);
+  const quaternion<T> s = scaled(q, normalizing_exponent(m));
   const T n = norm(s);
   return {s.w / n, s.x / n, s.y / n, s.z / n};
 }
 }  // namespace detail
 
 /** q / |q|, the unit quaternion of q's direction, also for q near overflow or subnormal.
- *  Precondition: q != 0; `try_normalize` is the checked form. NaN components give NaN. */
+ *  Precondition: q != 0; `try_normalize` is the checked form (if a handler returns: NaN
+ *  components). An infinite q gives the direction of its infinite components
+ *  (`normalize({inf, 1, 0, 0})` is 1; `{inf, -inf, 0, 0}` is (1, −1, 0, 0)/√2); a NaN component
+ *  gives NaN components. */
 template<real_field_scalar T> constexpr quaternion<T> normalize(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  if (!HAMILTON_CHECK(!detail::is_zero(q), "normalize: the quaternion is zero")) return detail::all_nan<T>();
   return detail::unchecked_normalize(q);
 }
 /** q / |q|, or nullopt when q == 0. */
@@ -184,9 +343,10 @@ template<ring_scalar T> constexpr std::optional<complex<T>> try_to_complex(const
   if (!(bool(q.y == T(0)) && bool(q.z == T(0)))) return std::nullopt;
   return complex<T>{q.w, q.x};
 }
-/** w + xi. Precondition: y == z == 0; `try_to_complex` is the checked form. */
+/** w + xi. Precondition: y == z == 0; `try_to_complex` is the checked form (if a handler
+ *  returns: w + xi, the j and k parts dropped). */
 template<ring_scalar T> constexpr complex<T> to_complex(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(bool(q.y == T(0)) && bool(q.z == T(0)), "the quaternion lies in the 1-i plane");
+  HAMILTON_EXPECTS(bool(q.y == T(0)) && bool(q.z == T(0)), "to_complex: the quaternion has a j or k part");
   return {q.w, q.x};
 }
 

@@ -1,6 +1,7 @@
 // hamilton/rational.hpp: an exact constexpr rational over 64-bit integers, in lowest terms.
 // Layer 4: includes config.hpp and concepts.hpp. Overflow is never undefined behaviour: in a
-// constant evaluation it is a compile error, at run time a HAMILTON_EXPECTS failure.
+// constant evaluation it is a compile error; at run time a precondition violation, after which
+// (handler returned, or checks ignored) the result is 0.
 #pragma once
 
 #include <compare>
@@ -41,13 +42,14 @@ class rational {
  public:
   constexpr rational() noexcept = default;
 
-  /** The integer n. */
+  /** The integer n. Precondition: n fits in 64 bits (an unsigned above INT64_MAX does not;
+   *  the result is then 0). */
   template<std::integral I>
-  constexpr rational(I n) noexcept : numerator_(from_integer(n)) {}  // NOLINT: implicit on purpose
+  constexpr rational(I n) : numerator_(from_integer(n)) {}  // NOLINT: implicit on purpose
 
-  /** n / d in lowest terms. Precondition: d != 0. */
+  /** n / d in lowest terms. Precondition: d != 0 (if not: 0). */
   template<std::integral I, std::integral J>
-  constexpr rational(I n, J d) noexcept {
+  constexpr rational(I n, J d) {
     *this = reduce(from_integer(n), from_integer(d));
   }
 
@@ -64,31 +66,33 @@ class rational {
   // products and quotients cancel crosswise first, so their factors are the result's own.
   // A result that does not fit fails a precondition; 0 is returned if the handler returns.
   friend constexpr rational operator+(rational a) noexcept { return a; }
-  friend constexpr rational operator-(rational a) noexcept {
+  friend constexpr rational operator-(rational a) {
     return from_magnitudes(a.numerator_ > 0, detail::magnitude(a.numerator_), std::uint64_t(a.denominator_));
   }
-  friend constexpr rational operator+(rational a, rational b) noexcept { return sum(a, b, false); }
-  friend constexpr rational operator-(rational a, rational b) noexcept { return sum(a, b, true); }
-  friend constexpr rational operator*(rational a, rational b) noexcept {
+  friend constexpr rational operator+(rational a, rational b) { return sum(a, b, false); }
+  friend constexpr rational operator-(rational a, rational b) { return sum(a, b, true); }
+  friend constexpr rational operator*(rational a, rational b) {
     const std::uint64_t an = detail::magnitude(a.numerator_), bn = detail::magnitude(b.numerator_);
     const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
     const std::uint64_t g1 = nonzero_gcd(an, bd), g2 = nonzero_gcd(bn, ad);
     return product((a.numerator_ < 0) != (b.numerator_ < 0), an / g1, bn / g2, ad / g2, bd / g1);
   }
-  /** a / b. Precondition: b != 0. */
-  friend constexpr rational operator/(rational a, rational b) noexcept {
-    HAMILTON_EXPECTS(b.numerator_ != 0, "the divisor is not zero");
-    if (b.numerator_ == 0) return rational{};
+  /** a / b. Precondition: b != 0 (if not: 0). */
+  friend constexpr rational operator/(rational a, rational b) {
+    if (b.numerator_ == 0) [[unlikely]] {
+      HAMILTON_EXPECTS(b.numerator_ != 0, "rational: division by zero");
+      return rational{};
+    }
     // (an/ad) / (bn/bd) = (an bd) / (ad bn), cancelling gcd(an, bn) and gcd(ad, bd).
     const std::uint64_t an = detail::magnitude(a.numerator_), bn = detail::magnitude(b.numerator_);
     const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
     const std::uint64_t g1 = nonzero_gcd(an, bn), g2 = nonzero_gcd(ad, bd);
     return product((a.numerator_ < 0) != (b.numerator_ < 0), an / g1, bd / g2, ad / g2, bn / g1);
   }
-  constexpr rational& operator+=(rational b) noexcept { return *this = *this + b; }
-  constexpr rational& operator-=(rational b) noexcept { return *this = *this - b; }
-  constexpr rational& operator*=(rational b) noexcept { return *this = *this * b; }
-  constexpr rational& operator/=(rational b) noexcept { return *this = *this / b; }
+  constexpr rational& operator+=(rational b) { return *this = *this + b; }
+  constexpr rational& operator-=(rational b) { return *this = *this - b; }
+  constexpr rational& operator*=(rational b) { return *this = *this * b; }
+  constexpr rational& operator/=(rational b) { return *this = *this / b; }
 
   // Comparison: lowest terms make equality memberwise; ordering compares continued fractions,
   // so it never multiplies and never overflows.
@@ -117,9 +121,12 @@ class rational {
   std::int64_t denominator_ = 1;
 
   template<std::integral I>
-  static constexpr std::int64_t from_integer(I n) noexcept {
+  static constexpr std::int64_t from_integer(I n) {
     if constexpr (std::is_unsigned_v<I> && sizeof(I) >= sizeof(std::int64_t)) {
-      HAMILTON_EXPECTS(n <= I(std::numeric_limits<std::int64_t>::max()), "the integer fits in 64 bits");
+      if (n > I(std::numeric_limits<std::int64_t>::max())) [[unlikely]] {
+        HAMILTON_EXPECTS(n <= I(std::numeric_limits<std::int64_t>::max()), "rational: the integer does not fit in 64 bits");
+        return 0;
+      }
     }
     return std::int64_t(n);
   }
@@ -127,12 +134,16 @@ class rational {
     const std::uint64_t g = detail::gcd(a, b);
     return g == 0 ? 1 : g;
   }
+  // The result of an overflow: reported (a compile error in constant evaluation), then 0.
+  static constexpr rational overflowed(bool fits) {
+    HAMILTON_EXPECTS(fits, "rational: the result does not fit in 64 bits");
+    return rational{};
+  }
   // ±n/d from magnitudes already in lowest terms, d > 0; 0 if it does not fit.
-  static constexpr rational from_magnitudes(bool negative, std::uint64_t n, std::uint64_t d) noexcept {
+  static constexpr rational from_magnitudes(bool negative, std::uint64_t n, std::uint64_t d) {
     constexpr std::uint64_t max = std::uint64_t(std::numeric_limits<std::int64_t>::max());
     const bool fits = d <= max && n <= max + (negative ? 1 : 0);
-    HAMILTON_EXPECTS(fits, "rational arithmetic fits in 64 bits");
-    if (!fits) return rational{};
+    if (!fits) [[unlikely]] return overflowed(fits);
     rational r;
     r.numerator_ = negative ? std::int64_t(std::uint64_t(0) - n) : std::int64_t(n);  // modular: defined
     r.denominator_ = std::int64_t(d);
@@ -140,16 +151,15 @@ class rational {
   }
   // ±(n1 n2)/(d1 d2), the factors already cancelled crosswise.
   static constexpr rational product(bool negative, std::uint64_t n1, std::uint64_t n2, std::uint64_t d1,
-                                    std::uint64_t d2) noexcept {
+                                    std::uint64_t d2) {
     std::uint64_t n{}, d{};
     const bool overflow = __builtin_mul_overflow(n1, n2, &n) || __builtin_mul_overflow(d1, d2, &d);
-    HAMILTON_EXPECTS(!overflow, "rational arithmetic fits in 64 bits");
-    if (overflow) return rational{};
+    if (overflow) [[unlikely]] return overflowed(!overflow);
     return from_magnitudes(negative && n != 0, n, d);
   }
   // a ± b: t = an (bd/g) ± bn (ad/g) with g = gcd(ad, bd), then g2 = gcd(t, g) and the result
   // (t/g2) / ((ad/g)(bd/g2)) is in lowest terms (Knuth).
-  static constexpr rational sum(rational a, rational b, bool subtract) noexcept {
+  static constexpr rational sum(rational a, rational b, bool subtract) {
     const std::uint64_t ad = std::uint64_t(a.denominator_), bd = std::uint64_t(b.denominator_);
     const std::uint64_t g = detail::gcd(ad, bd);
 #if defined(__SIZEOF_INT128__)
@@ -162,8 +172,7 @@ class rational {
     const wide_magnitude n = m / g2, d = wide_magnitude(ad / g) * wide_magnitude(bd / g2);
     constexpr wide_magnitude max = wide_magnitude(~std::uint64_t(0));
     const bool fits = n <= max && d <= max;
-    HAMILTON_EXPECTS(fits, "rational arithmetic fits in 64 bits");
-    if (!fits) return rational{};
+    if (!fits) [[unlikely]] return overflowed(fits);
     return from_magnitudes(t < 0, std::uint64_t(n), std::uint64_t(d));
 #else
     std::int64_t x{}, y{}, t{}, d{};
@@ -172,14 +181,15 @@ class rational {
                     (subtract ? __builtin_sub_overflow(x, y, &t) : __builtin_add_overflow(x, y, &t));
     const std::uint64_t g2 = overflow ? 1 : nonzero_gcd(detail::magnitude(t), g);
     overflow = overflow || __builtin_mul_overflow(std::int64_t(ad / g), std::int64_t(bd / g2), &d);
-    HAMILTON_EXPECTS(!overflow, "rational arithmetic fits in 64 bits");
-    if (overflow) return rational{};
+    if (overflow) [[unlikely]] return overflowed(!overflow);
     return from_magnitudes(t < 0, detail::magnitude(t) / g2, std::uint64_t(d));
 #endif
   }
-  static constexpr rational reduce(std::int64_t n, std::int64_t d) noexcept {
-    HAMILTON_EXPECTS(d != 0, "the denominator is not zero");
-    if (d == 0) return rational{};
+  static constexpr rational reduce(std::int64_t n, std::int64_t d) {
+    if (d == 0) [[unlikely]] {
+      HAMILTON_EXPECTS(d != 0, "rational: the denominator is zero");
+      return rational{};
+    }
     const std::uint64_t un = detail::magnitude(n), ud = detail::magnitude(d);
     const std::uint64_t g = detail::gcd(un, ud);
     return from_magnitudes((n < 0) != (d < 0) && n != 0, un / g, ud / g);

@@ -31,9 +31,12 @@ template<ring_scalar T> constexpr mat3<T> sandwich_matrix(const quaternion<T>& q
 
 /** The rotation of v by a unit quaternion q, q v q̄, in the two-cross-product form
  *  t = 2 u × v, v' = v + w t + u × t. `rotate(p * q, v) == rotate(p, rotate(q, v))`.
- *  Precondition: |q|² = 1 (exactly for exact scalars; within 2⁻²⁶ in double, 2⁻¹² in float). */
+ *  Precondition: |q|² = 1 (exactly for exact scalars; within 2⁻²⁶ in double, 2⁻¹² in float);
+ *  if a handler returns, the same formula applied to q as it is. NaN in q or v passes the check
+ *  and gives NaN; an infinite component gives inf or NaN components, as the formula does. */
 template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) {
-  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(q)), "the quaternion is a unit quaternion");
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
+                         squared_norm(q));
   const vec3<T> u = vec(q);
   const vec3<T> t = cross(u, v) * T(2);
   return v + t * q.w + cross(u, t);
@@ -41,9 +44,10 @@ template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const v
 
 /** The rotation matrix R of a unit quaternion, `R * v == rotate(q, v)`:
  *  [1−2(y²+z²), 2(xy−wz), 2(xz+wy); 2(xy+wz), 1−2(x²+z²), 2(yz−wx); 2(xz−wy), 2(yz+wx), 1−2(x²+y²)].
- *  Precondition: |q|² = 1, as for `rotate`. */
+ *  Precondition: |q|² = 1, as for `rotate` (if a handler returns: the same formula). */
 template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(q)), "the quaternion is a unit quaternion");
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_matrix: q is not a unit quaternion", "|q|^2",
+                         squared_norm(q));
   const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
   const T one(1), two(2);
@@ -54,26 +58,32 @@ template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
 
 namespace detail {
 // q scaled by an exact power of two so that |q|² can be formed without overflow or underflow
-// (floating point only; an exact q is returned as is). Its rotation is q's.
+// (float and double; other scalars are returned as they are). Its rotation is q's.
 template<class T> constexpr quaternion<T> rescaled(const quaternion<T>& q) {
-  if constexpr (is_exact_scalar<T>) return q;
+  if constexpr (!is_ieee_scalar<T>) return q;
   else return scaled(q, unit_exponent(q));
 }
 }  // namespace detail
 
 /** The rotation of v by any non-zero quaternion, q v q⁻¹ = sandwich(q, v) / |q|²: exact over
  *  an exact field (rationals), and scaled first in floating point so that huge and tiny q
- *  work. Precondition: q != 0. */
+ *  work. Precondition: q != 0 (if a handler returns: NaN components in floating point, zero
+ *  for exact scalars). */
 template<field_scalar T> constexpr vec3<T> rotate_exact(const quaternion<T>& q, const vec3<T>& v) {
-  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  if (!HAMILTON_CHECK(!detail::is_zero(q), "rotate_exact: q is zero")) {
+    if constexpr (is_exact_scalar<T>) return {T(0), T(0), T(0)};
+  }
   const quaternion<T> s = detail::rescaled(q);
   return sandwich(s, v) / squared_norm(s);
 }
 
 /** The rotation matrix of any non-zero quaternion, sandwich_matrix(q) / |q|², so that
- *  `to_matrix_exact(q) * v == rotate_exact(q, v)`. Precondition: q != 0. */
+ *  `to_matrix_exact(q) * v == rotate_exact(q, v)`. Precondition: q != 0 (if a handler returns:
+ *  NaN entries in floating point, zero for exact scalars). */
 template<field_scalar T> constexpr mat3<T> to_matrix_exact(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(!detail::is_zero(q), "the quaternion is not zero");
+  if (!HAMILTON_CHECK(!detail::is_zero(q), "to_matrix_exact: q is zero")) {
+    if constexpr (is_exact_scalar<T>) return mat3<T>{};
+  }
   const quaternion<T> s = detail::rescaled(q);
   const mat3<T> m = sandwich_matrix(s);
   const T n = squared_norm(s);
