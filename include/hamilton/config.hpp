@@ -11,7 +11,7 @@
 #if HAMILTON_CPLUSPLUS < 202002L
 #error "hamilton needs C++20: compile with -std=c++20 (or /std:c++20), or use the CMake target hamilton::hamilton"
 // Stop here: the rest of hamilton would only add errors to this one.
-#include "hamilton: compile with -std=c++20"
+#include "hamilton needs C++20: see the error above"
 #endif
 
 #define HAMILTON_VERSION_MAJOR 0

@@ -29,6 +29,22 @@ template<ring_scalar T> constexpr mat3<T> sandwich_matrix(const quaternion<T>& q
            {T(two * (xz - wy)), T(two * (yz + wx)), T(ww - xx - yy + zz)}}};
 }
 
+namespace detail {
+template<class T> constexpr vec3<T> unchecked_rotate(const quaternion<T>& q, const vec3<T>& v) {
+  const vec3<T> u = vec(q);
+  const vec3<T> t = cross(u, v) * T(2);
+  return v + t * q.w + cross(u, t);
+}
+template<class T> constexpr mat3<T> unchecked_to_matrix(const quaternion<T>& q) {
+  const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const T one(1), two(2);
+  return {{{T(one - two * (yy + zz)), T(two * (xy - wz)), T(two * (xz + wy))},
+           {T(two * (xy + wz)), T(one - two * (xx + zz)), T(two * (yz - wx))},
+           {T(two * (xz - wy)), T(two * (yz + wx)), T(one - two * (xx + yy))}}};
+}
+}  // namespace detail
+
 /** The rotation of v by a unit quaternion q, q v q̄, in the two-cross-product form
  *  t = 2 u × v, v' = v + w t + u × t. `rotate(p * q, v) == rotate(p, rotate(q, v))`.
  *  Precondition: |q|² = 1 (exactly for exact scalars; within 2⁻²⁶ in double, 2⁻¹² in float);
@@ -37,9 +53,7 @@ template<ring_scalar T> constexpr mat3<T> sandwich_matrix(const quaternion<T>& q
 template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
-  const vec3<T> u = vec(q);
-  const vec3<T> t = cross(u, v) * T(2);
-  return v + t * q.w + cross(u, t);
+  return detail::unchecked_rotate(q, v);
 }
 
 /** The rotation matrix R of a unit quaternion, `R * v == rotate(q, v)`:
@@ -48,12 +62,7 @@ template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const v
 template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_matrix: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
-  const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  const T one(1), two(2);
-  return {{{T(one - two * (yy + zz)), T(two * (xy - wz)), T(two * (xz + wy))},
-           {T(two * (xy + wz)), T(one - two * (xx + zz)), T(two * (yz - wx))},
-           {T(two * (xz - wy)), T(two * (yz + wx)), T(one - two * (xx + yy))}}};
+  return detail::unchecked_to_matrix(q);
 }
 
 namespace detail {
