@@ -63,6 +63,12 @@ static_assert(inverse(quaternion<double>{1, inf, 2, 0}) == 0.0 && quaternion<dou
               "a finite quaternion divided by an infinite one is 0");
 static_assert(normalize(vec3<double>{0, -inf, 3}) == vec3<double>{0, -1, 0}, "vectors too");
 
+// renormalize: one Newton step, the error squared
+constexpr quaternion<float> drifted{0.5f * (1 + 1.0f / 4096), 0.5f, 0.5f, 0.5f};  // |q|^2 - 1 = 2^-13 + 2^-26
+constexpr float drift_after = squared_norm(renormalize(drifted)) - 1.0f;
+static_assert((drift_after < 0 ? -drift_after : drift_after) < 4 * std::numeric_limits<float>::epsilon(),
+              "renormalize takes |q|^2 - 1 from 2^-13 to a few ulps");
+
 // Division forms p q̄ / |q|² once: Boost.Math's case, exact here since its quotient's parts are
 // k/61 and the products are exact
 static_assert(quaternion<double>{4, 5, 7, 8} / quaternion<double>{5, 6, 0, 0} ==

@@ -477,3 +477,48 @@ HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; wi
 HAMILTON_BOTH_TYPES("slerp with a NaN in p, q or t is all NaN, but exactly p at t = 0 and q at t = 1; no handler call",
                     slerp_of_a_nan_is_nan)
 HAMILTON_BOTH_TYPES("rotate(q, v) with a NaN in q or v is NaN in every component, no handler call", rotate_of_a_nan_is_nan)
+
+// Infinite components at run time, after C's Annex G (the same values proofs/user_contract.cpp
+// proves at compile time): the direction of the infinite components for normalize, 0 for the
+// inverse and for division by an infinite quaternion; NaN anywhere gives NaN. No handler call.
+TEST_CASE("normalize, inverse and division of infinite quaternions follow Annex G, at run time") {
+  rc::prop("infinite components: direction, zero; NaN gives NaN", [] {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const quaternion<double> finite = *hamilton_test::scaled_quaternion<double>(300);
+    const int place = *rc::gen::inRange(0, 4);
+    const bool negative = *rc::gen::arbitrary<bool>();
+    std::array<double, 4> c{finite.w, finite.x, finite.y, finite.z};
+    c[std::size_t(place)] = negative ? -inf : inf;
+    const quaternion<double> q{c[0], c[1], c[2], c[3]};
+    std::array<double, 4> d{0, 0, 0, 0};
+    d[std::size_t(place)] = negative ? -1 : 1;
+    precondition_counter counter;
+    const quaternion<double> n = normalize(q);
+    RC_ASSERT(n == (quaternion<double>{d[0], d[1], d[2], d[3]}));
+    RC_ASSERT(inverse(q) == 0.0);
+    RC_ASSERT(finite / q == 0.0);
+    RC_ASSERT(norm(q) == inf);
+    quaternion<double> with_nan = q;
+    with_nan.w = std::numeric_limits<double>::quiet_NaN();
+    if (place == 0) with_nan.x = inf;
+    RC_ASSERT(all_nan(normalize(with_nan)));
+    RC_ASSERT(all_nan(inverse(with_nan)));
+    RC_ASSERT(counter.count() == 0);
+  });
+}
+
+TEST_CASE("renormalize keeps a long chain of float products within rotate's tolerance") {
+  rc::prop("10000 products, renormalized every 100, pass rotate's precondition", [] {
+    precondition_counter counter;
+    quaternion<float> q = quaternion<float>::one();
+    const quaternion<float> step = normalize(*hamilton_test::scaled_quaternion<float>(0));
+    for (int i = 1; i <= 10000; ++i) {
+      q = q * step;
+      if (i % 100 == 0) q = hamilton::renormalize(q);
+    }
+    const float drift = squared_norm(q) - 1.0f;
+    RC_ASSERT(std::fabs(drift) < 1e-5f);
+    (void)rotate(q, vec3<float>{1, 0, 0});
+    RC_ASSERT(counter.count() == 0);
+  });
+}

@@ -679,3 +679,94 @@ HAMILTON_ROTATION_PROPERTY("slerp at dot(p, q) == -1 + eps: finite, unit within 
 TEST_CASE("slerp of rotations 1e-8 rad apart: finite, unit within 7 eps, within 4 eps of MPFR, monotone in t (double)") {
   rc::prop("slerp of rotations 1e-8 rad apart (double)", slerp_of_rotations_1e_8_apart);
 }
+
+// Division: p / q = p q̄ / |q|², against MPFR ------------------------------------------------
+// Oracle: the exact quotient p q̄ / |q|² at 256 bits (the products and sums of two 53-bit
+// numbers are exact there; the one division rounds at 2^-256). Bound, derived: with s = q 2^k
+// and t = p 2^j scaled exactly, each part of t s̄ is a sum of 4 products rounded with an error of
+// at most γ4 Σ|t_a s_b| ≤ γ4 |t| |s| (Cauchy–Schwarz), |s|² has a relative error of at most γ4,
+// and the division adds u: |computed − exact| ≤ (2 γ4 + u) |p|/|q| ≈ 9u = 4.5 eps times |p/q|
+// a part (quaternions; complex numbers: 2 γ2 + u = 2.5 eps). Cancelling inputs (q near p, near
+// −p, or a part of the quotient near 0) are where p * inverse(q) rounds the inverse first and
+// loses more; Boost.Math's (4, 5, 7, 8) / (5 + 6i) is one.
+namespace {
+template<class F> rc::Gen<quaternion<F>> near(const quaternion<F>& p) {
+  return rc::gen::map(rc::gen::inRange(-1000, 1000), [p](int d) -> quaternion<F> {
+    const F e = F(d) * eps<F>;
+    return {p.w * (1 + e), p.x * (1 - e), p.y, p.z * (1 + 2 * e)};
+  });
+}
+template<class F> double quotient_error_in_eps(const quaternion<F>& p, const quaternion<F>& q) {
+  const exact_quaternion a = exact(p), b = exact(q);
+  const real n = dot(b, b);
+  // p q̄, with q̄ = (b.w, −b.x, −b.y, −b.z)
+  const exact_quaternion r{a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z, a.x * b.w - a.w * b.x - a.y * b.z + a.z * b.y,
+                           a.x * b.z - a.w * b.y + a.y * b.w - a.z * b.x, a.y * b.x - a.w * b.z - a.x * b.y + a.z * b.w};
+  const exact_quaternion exact_quotient = (real(1) / n) * r;
+  const quaternion<F> c = p / q;
+  const real size = norm(exact_quotient) * real(eps<F>);
+  double worst = 0;
+  const std::array<F, 4> got = components(c);
+  const std::array<real, 4> want = components(exact_quotient);
+  for (int i = 0; i < 4; ++i)
+    if (!is_zero(abs(real(got[i]) - want[i]))) worst = std::max(worst, (abs(real(got[i]) - want[i]) / size).to_double());
+  return worst;
+}
+template<class F> void division_is_within_its_bound() {
+  const quaternion<F> p = *scaled_quaternion<F>(max_exponent<F> / 2);
+  const int kind = *rc::gen::inRange(0, 3);
+  const quaternion<F> q = kind == 0 ? *scaled_quaternion<F>(max_exponent<F> / 2) : kind == 1 ? *near(p) : -*near(p);
+  RC_CLASSIFY(kind == 0, "independent");
+  RC_CLASSIFY(kind != 0, "cancelling: q near ±p");
+  const double e = quotient_error_in_eps(p, q);
+  RC_LOG() << "error " << e << " eps of |p/q|\n";
+  RC_ASSERT(e <= 4.5);
+}
+}  // namespace
+
+TEST_CASE("p / q is within 4.5 eps |p/q| a component of the exact quotient, in MPFR (double)") {
+  rc::prop("p / q against MPFR (double)", division_is_within_its_bound<double>);
+}
+TEST_CASE("p / q is within 4.5 eps |p/q| a component of the exact quotient, in MPFR (float)") {
+  rc::prop("p / q against MPFR (float)", division_is_within_its_bound<float>);
+}
+TEST_CASE("Boost.Math's (4 + 5i + 7j + 8k) / (5 + 6i) is correctly rounded a component, and well within the bound") {
+  const quaternion<double> p{4, 5, 7, 8}, q{5, 6, 0, 0};
+  CHECK(p / q == quaternion<double>{50.0 / 61, 1.0 / 61, -13.0 / 61, 82.0 / 61});
+  CHECK(quotient_error_in_eps(p, q) <= 0.5);
+  const quaternion<float> pf{4, 5, 7, 8}, qf{5, 6, 0, 0};
+  CHECK(pf / qf == quaternion<float>{50.0f / 61, 1.0f / 61, -13.0f / 61, 82.0f / 61});
+}
+TEST_CASE("complex a / b is within 2.5 eps |a/b| a part of the exact quotient, in MPFR") {
+  rc::prop("a / b against MPFR (double)", [] {
+    const quaternion<double> p = *scaled_quaternion<double>(150), q = *scaled_quaternion<double>(150);
+    const hamilton::complex<double> a{p.w, p.x}, b{q.w, q.x};
+    if (b == 0.0) return;
+    const real n = real(b.re) * real(b.re) + real(b.im) * real(b.im);
+    const real re = (real(a.re) * real(b.re) + real(a.im) * real(b.im)) / n;
+    const real im = (real(a.im) * real(b.re) - real(a.re) * real(b.im)) / n;
+    const hamilton::complex<double> c = a / b;
+    const real size = sqrt(re * re + im * im) * real(eps<double>);
+    RC_ASSERT(abs(real(c.re) - re) <= real(2.5) * size);
+    RC_ASSERT(abs(real(c.im) - im) <= real(2.5) * size);
+  });
+}
+TEST_CASE("p / q of integer-valued quaternions is correctly rounded a component, as one division of exact values") {
+  // With |components| < 2^20 the parts of p q̄ and |q|² are exact in double, so the quotient's
+  // parts are exact values divided once: correctly rounded (within 0.5 ulp of each part, however
+  // small the part). p * inverse(q), which rounds q's inverse first, is not (Boost.Math's case).
+  rc::prop("integer-valued p / q against MPFR, per part", [] {
+    const auto c = rc::gen::map(hamilton_test::centered(1 << 20), [](std::int64_t v) { return double(v); });
+    const quaternion<double> p{*c, *c, *c, *c};
+    const quaternion<double> q = *rc::gen::suchThat(rc::gen::construct<quaternion<double>>(c, c, c, c),
+                                                    [](const quaternion<double>& x) { return !(x == 0.0); });
+    const exact_quaternion a = exact(p), b = exact(q);
+    const real n = dot(b, b);
+    const std::array<real, 4> want{(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z) / n,
+                                   (a.x * b.w - a.w * b.x - a.y * b.z + a.z * b.y) / n,
+                                   (a.x * b.z - a.w * b.y + a.y * b.w - a.z * b.x) / n,
+                                   (a.y * b.x - a.w * b.z - a.x * b.y + a.z * b.w) / n};
+    const std::array<double, 4> got = components(p / q);
+    for (int i = 0; i < 4; ++i) RC_ASSERT(ulps(got[std::size_t(i)], want[std::size_t(i)]) <= 0.5);
+  });
+}

@@ -163,7 +163,7 @@ template<field_scalar T> constexpr std::optional<complex<T>> try_inverse(const c
   return detail::divide(complex<T>::one(), a);
 }
 /** a / b = a b̅ / |b|², scaled in floating point so that huge and tiny b work; within 3 eps |a/b|
- *  a part (tests/division.cpp). Precondition: b != 0 (if a handler returns: NaN parts in
+ *  a part (tests/rotations.cpp). Precondition: b != 0 (if a handler returns: NaN parts in
  *  floating point, zero for exact scalars). */
 template<field_scalar T> constexpr complex<T> operator/(const complex<T>& a, const complex<T>& b) {
   if (!HAMILTON_CHECK(!detail::is_zero(b), "operator/: the complex divisor is zero")) {

@@ -238,7 +238,7 @@ template<field_scalar T> constexpr std::optional<quaternion<T>> try_inverse(cons
   return detail::unchecked_inverse(q);
 }
 /** Right division p / q = p q⁻¹ (so `(p / q) * q == p`), computed as p q̄ / |q|²: one rounding
- *  fewer than `p * inverse(q)`, within 4 eps |p / q| a component (tests/division.cpp).
+ *  fewer than `p * inverse(q)`, within 4.5 eps |p / q| a component (tests/rotations.cpp).
  *  Precondition: q != 0 (if a handler returns: NaN components in floating point, zero for exact
  *  scalars). */
 template<field_scalar T> constexpr quaternion<T> operator/(const quaternion<T>& p, const quaternion<T>& q) {
@@ -333,6 +333,14 @@ template<real_field_scalar T> constexpr quaternion<T> normalize(const quaternion
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) {
   if (detail::is_zero(q)) return std::nullopt;
   return detail::unchecked_normalize(q);
+}
+
+/** q (3 − |q|²) / 2: one Newton step toward unit length, for a q that has drifted from unit by
+ *  rounding (a long chain of products). No square root, no division, no check: for
+ *  |q|² = 1 + δ the result has |q|² = 1 − 3δ²/4 + δ³/4 (plus a few ulps), so a step every few
+ *  hundred float products (every few million in double) keeps `rotate`'s tolerance. */
+template<real_field_scalar T> constexpr quaternion<T> renormalize(const quaternion<T>& q) {
+  return q * T((T(3) - squared_norm(q)) / T(2));
 }
 
 // The complex plane inside the quaternions, as the 1–i plane
