@@ -58,3 +58,13 @@ add_test(NAME contracts.ignore_costs_nothing
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/ignore_costs_nothing.s
                  -DNAMES=rotate,rotate_all,to_matrix,normalize,inverse,divide
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/contracts/same_code.cmake)
+
+# A multiprecision floating type (Boost.Multiprecision, header-only; Debian's libboost-dev comes
+# with libcgal-dev) is floating, not exact. OBSERVE: the test counts handler calls.
+find_package(Boost 1.74 QUIET)
+if(Boost_FOUND)
+  hamilton_add_property_test(hamilton_test_multiprecision multiprecision.cpp LIBRARIES Boost::headers)
+  target_compile_definitions(hamilton_test_multiprecision PRIVATE HAMILTON_CONTRACT_MODE=HAMILTON_CONTRACT_OBSERVE)
+else()
+  message(STATUS "hamilton: the multiprecision test is skipped (missing: Boost headers)")
+endif()
