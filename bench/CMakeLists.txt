@@ -2,11 +2,34 @@
 #   hamilton_accuracy --full      the README's accuracy table (MPFR; all 2^32 floats; tens of minutes)
 #   hamilton_accuracy --sampled   a few seconds a function; the ctest math.accuracy_sampled
 #   hamilton_speed                Google Benchmark against the C library, then a table
-find_package(benchmark REQUIRED)
-find_library(HAMILTON_MPFR_LIBRARY mpfr REQUIRED)
-find_library(HAMILTON_GMP_LIBRARY gmp REQUIRED)
-find_path(HAMILTON_MPFR_INCLUDE mpfr.h REQUIRED)
-find_package(Threads REQUIRED)
+# hamilton_accuracy needs MPFR, GMP and threads, hamilton_speed Google Benchmark: each is built
+# when its packages are found (see hamilton_skip_or_fail in the top CMakeLists.txt).
+find_package(benchmark QUIET)
+find_library(HAMILTON_MPFR_LIBRARY mpfr)
+find_library(HAMILTON_GMP_LIBRARY gmp)
+find_path(HAMILTON_MPFR_INCLUDE mpfr.h)
+find_package(Threads QUIET)
+set(missing_accuracy "")
+if(NOT HAMILTON_MPFR_LIBRARY OR NOT HAMILTON_MPFR_INCLUDE)
+  list(APPEND missing_accuracy MPFR)
+endif()
+if(NOT HAMILTON_GMP_LIBRARY)
+  list(APPEND missing_accuracy GMP)
+endif()
+if(NOT Threads_FOUND)
+  list(APPEND missing_accuracy Threads)
+endif()
+set(missing_speed "")
+if(NOT benchmark_FOUND)
+  list(APPEND missing_speed "Google Benchmark")
+endif()
+if(missing_accuracy AND missing_speed)
+  hamilton_skip_or_fail(HAMILTON_BUILD_BENCH "benchmarks and the accuracy report" ${missing_speed} ${missing_accuracy})
+elseif(missing_accuracy)
+  hamilton_skip_or_fail(HAMILTON_BUILD_BENCH "accuracy report (hamilton_accuracy)" ${missing_accuracy})
+elseif(missing_speed)
+  hamilton_skip_or_fail(HAMILTON_BUILD_BENCH "benchmarks (hamilton_speed)" ${missing_speed})
+endif()
 
 # Measurements of an unoptimized build mean nothing: -O2 unless a build type says otherwise.
 set(hamilton_bench_default_optimization "")
@@ -14,15 +37,27 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(hamilton_bench_default_optimization -O2)
 endif()
 
-add_executable(hamilton_accuracy accuracy.cpp)
-target_include_directories(hamilton_accuracy PRIVATE ${HAMILTON_MPFR_INCLUDE})
-target_link_libraries(hamilton_accuracy PRIVATE hamilton::hamilton hamilton_project_options
-                      ${HAMILTON_MPFR_LIBRARY} ${HAMILTON_GMP_LIBRARY} Threads::Threads)
-target_compile_options(hamilton_accuracy PRIVATE ${hamilton_bench_default_optimization})
+if(NOT missing_accuracy)
+  add_executable(hamilton_accuracy accuracy.cpp)
+  target_include_directories(hamilton_accuracy PRIVATE ${HAMILTON_MPFR_INCLUDE})
+  target_link_libraries(hamilton_accuracy PRIVATE hamilton::hamilton hamilton_project_options
+                        ${HAMILTON_MPFR_LIBRARY} ${HAMILTON_GMP_LIBRARY} Threads::Threads)
+  target_compile_options(hamilton_accuracy PRIVATE ${hamilton_bench_default_optimization})
 
-add_test(NAME math.accuracy_sampled COMMAND hamilton_accuracy --sampled)
-set_tests_properties(math.accuracy_sampled PROPERTIES TIMEOUT 900)
+  add_test(NAME math.accuracy_sampled COMMAND hamilton_accuracy --sampled)
+  set_tests_properties(math.accuracy_sampled PROPERTIES TIMEOUT 900)
+endif()
 
-add_executable(hamilton_speed speed.cpp)
-target_link_libraries(hamilton_speed PRIVATE hamilton::hamilton hamilton_project_options benchmark::benchmark)
-target_compile_options(hamilton_speed PRIVATE ${hamilton_bench_default_optimization})
+if(NOT missing_speed)
+  add_executable(hamilton_speed speed.cpp)
+  target_link_libraries(hamilton_speed PRIVATE hamilton::hamilton hamilton_project_options benchmark::benchmark)
+  target_compile_options(hamilton_speed PRIVATE ${hamilton_bench_default_optimization})
+endif()
+
+# What a precondition check costs: the same loops in IGNORE and ENFORCE mode and unchecked.
+if(NOT missing_speed)
+  add_executable(hamilton_contract_speed contracts/main.cpp contracts/loops_ignore.cpp contracts/loops_enforce.cpp
+                                         contracts/loops_unchecked.cpp)
+  target_link_libraries(hamilton_contract_speed PRIVATE hamilton::hamilton hamilton_project_options benchmark::benchmark)
+  target_compile_options(hamilton_contract_speed PRIVATE ${hamilton_bench_default_optimization})
+endif()

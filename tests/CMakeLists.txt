@@ -3,12 +3,57 @@
 # Every TEST_CASE is one property and becomes one ctest test (catch_discover_tests). The number
 # of cases comes from RC_PARAMS in the environment (scripts/test exports max_success=1000);
 # no ENVIRONMENT property is set here, since it would override the caller's.
+# Also here: math/ (the same-bits tests, which need Catch2), and consumer/ and warnings/, which
+# need nothing but the compiler and are always built.
 
-find_package(Catch2 REQUIRED)
-find_package(rapidcheck REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL REQUIRED)
+# The packages, found quietly: what is missing is said below, in one line
+find_package(Catch2 2 QUIET)
+find_package(rapidcheck QUIET)
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+# (in the cache: CGAL reads it at the end of the configure, in the top directory)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE INTERNAL "the tests need no optimized CGAL")
+find_package(CGAL QUIET)
+# MPFR (the high-precision oracle of rotations.cpp) has no CMake package: found by hand.
+find_library(HAMILTON_MPFR_LIBRARY mpfr)
+find_library(HAMILTON_GMP_LIBRARY gmp)
+find_path(HAMILTON_MPFR_INCLUDE mpfr.h)
+set(missing "")
+if(NOT Catch2_FOUND)
+  list(APPEND missing "Catch2 v2")
+endif()
+if(NOT rapidcheck_FOUND)
+  list(APPEND missing rapidcheck)
+elseif(NOT TARGET rapidcheck_catch)
+  list(APPEND missing "rapidcheck's Catch support")
+endif()
+if(NOT Eigen3_FOUND)
+  list(APPEND missing "Eigen3 3.4")
+endif()
+if(NOT CGAL_FOUND)
+  list(APPEND missing CGAL)
+endif()
+if(NOT HAMILTON_MPFR_LIBRARY OR NOT HAMILTON_MPFR_INCLUDE)
+  list(APPEND missing MPFR)
+endif()
+if(NOT HAMILTON_GMP_LIBRARY)
+  list(APPEND missing GMP)
+endif()
+
+add_subdirectory(consumer)
+add_subdirectory(warnings)
+if(missing)
+  if(Catch2_FOUND)
+    hamilton_skip_or_fail(HAMILTON_BUILD_TESTS "property tests" ${missing})
+  else()
+    hamilton_skip_or_fail(HAMILTON_BUILD_TESTS "property and same-bits tests" ${missing})
+  endif()
+endif()
+if(Catch2_FOUND)
+  add_subdirectory(math)
+endif()
+if(missing)
+  return()
+endif()
 
 include(Catch)
 
@@ -28,13 +73,13 @@ hamilton_add_property_test(hamilton_test_cgal cgal.cpp LIBRARIES CGAL::CGAL)
 hamilton_add_property_test(hamilton_test_integer integer.cpp)
 hamilton_add_property_test(hamilton_test_preconditions preconditions.cpp)
 
-# MPFR (the high-precision oracle of rotations.cpp) has no CMake package: found by hand.
-find_library(HAMILTON_MPFR_LIBRARY mpfr REQUIRED)
-find_library(HAMILTON_GMP_LIBRARY gmp REQUIRED)
-find_path(HAMILTON_MPFR_INCLUDE mpfr.h REQUIRED)
+# MPFR and GMP as one target
 add_library(hamilton_test_mpfr INTERFACE)
 target_include_directories(hamilton_test_mpfr INTERFACE ${HAMILTON_MPFR_INCLUDE})
 target_link_libraries(hamilton_test_mpfr INTERFACE ${HAMILTON_MPFR_LIBRARY} ${HAMILTON_GMP_LIBRARY})
 
 # Axis-angle, rotation, normalize and slerp against Eigen and MPFR: one translation unit.
 hamilton_add_property_test(hamilton_test_rotations rotations.cpp LIBRARIES Eigen3::Eigen hamilton_test_mpfr)
+
+# The precondition modes, the contract tests, division (tests/contracts.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/contracts.cmake)

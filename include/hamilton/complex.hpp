@@ -86,13 +86,13 @@ constexpr complex<detail::mixed_scalar_t<T, U>> operator-(const U& s, const comp
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr complex<detail::mixed_scalar_t<T, U>> operator*(const complex<T>& a, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(C(a.re) * c), C(C(a.im) * c)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr complex<detail::mixed_scalar_t<T, U>> operator*(const U& s, const complex<T>& a) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(c * C(a.re)), C(c * C(a.im))};
 }
 /** a / s. Precondition: s != 0 (if a handler returns: the IEEE quotients in floating point,
@@ -101,7 +101,7 @@ template<ring_scalar T, detail::scalar_operand<T> U>
   requires field_scalar<detail::mixed_scalar_t<T, U>>
 constexpr complex<detail::mixed_scalar_t<T, U>> operator/(const complex<T>& a, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   if (!HAMILTON_CHECK(!(c == C(0)), "operator/: the complex number's divisor is zero")) {
     if constexpr (is_exact_scalar<C>) return complex<C>::zero();
   }

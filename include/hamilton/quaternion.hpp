@@ -115,13 +115,13 @@ constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const U& s, const q
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(C(q.w) * c), C(C(q.x) * c), C(C(q.y) * c), C(C(q.z) * c)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const U& s, const quaternion<T>& q) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(c * C(q.w)), C(c * C(q.x)), C(c * C(q.y)), C(c * C(q.z))};
 }
 /** q / s. Precondition: s != 0 (if a handler returns: the IEEE quotients in floating point,
@@ -130,7 +130,7 @@ template<ring_scalar T, detail::scalar_operand<T> U>
   requires field_scalar<detail::mixed_scalar_t<T, U>>
 constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   if (!HAMILTON_CHECK(!(c == C(0)), "operator/: the quaternion's divisor is zero")) {
     if constexpr (is_exact_scalar<C>) return quaternion<C>::zero();
   }

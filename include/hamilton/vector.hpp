@@ -38,13 +38,13 @@ template<ring_scalar T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr vec3<detail::mixed_scalar_t<T, U>> operator*(const vec3<T>& a, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(C(a.x) * c), C(C(a.y) * c), C(C(a.z) * c)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
 constexpr vec3<detail::mixed_scalar_t<T, U>> operator*(const U& s, const vec3<T>& a) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   return {C(c * C(a.x)), C(c * C(a.y)), C(c * C(a.z))};
 }
 /** a / s, componentwise. Precondition: s != 0 (if a handler returns: the IEEE quotients in
@@ -53,7 +53,7 @@ template<ring_scalar T, detail::scalar_operand<T> U>
   requires field_scalar<detail::mixed_scalar_t<T, U>>
 constexpr vec3<detail::mixed_scalar_t<T, U>> operator/(const vec3<T>& a, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
-  const C c(s);
+  const C c = C(s);
   if (!HAMILTON_CHECK(!(c == C(0)), "operator/: the vector's divisor is zero")) {
     if constexpr (is_exact_scalar<C>) return {C(0), C(0), C(0)};
   }

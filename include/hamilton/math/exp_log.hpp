@@ -166,7 +166,7 @@ constexpr float log(float x) noexcept {
   const std::uint32_t u = ix - 0x3f310000u;  // bits of 0x1.62p-1f: the intervals of log_table
   const detail::log_entry& c = detail::log_table[(u >> 17) & 63];
   const std::int32_t k = std::int32_t(u) >> 23;
-  const double z = detail::from_bits<float>(ix - (std::uint32_t(k) << 23));
+  const double z = double(detail::from_bits<float>(ix - (std::uint32_t(k) << 23)));
   const double r = z * c.inverse - 1.0, r2 = r * r;  // r exact: 24 + 26 bits
   const double y0 = double(k) * detail::log_ln2 + c.log_hi;
   return float((y0 + r) + r2 * ((detail::logf_c2 + r * detail::logf_c3) + r2 * detail::logf_c4));

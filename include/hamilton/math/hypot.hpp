@@ -72,7 +72,7 @@ constexpr double hypot(double x, double y) noexcept {
 constexpr float hypot(float x, float y) noexcept {
   if (detail::is_inf(x) || detail::is_inf(y)) return std::numeric_limits<float>::infinity();
   if (detail::is_nan(x) || detail::is_nan(y)) return detail::is_nan(x) ? x : y;
-  const double a = x, b = y;
+  const double a = double(x), b = double(y);
   return float(math::sqrt(a * a + b * b));
 }
 

@@ -3,6 +3,8 @@
 // Layer 3 detail: standard headers only.
 #pragma once
 
+#include "../../config.hpp"  // first: the C++20 check
+
 #include <bit>
 #include <cstdint>
 #include <limits>
@@ -90,8 +92,8 @@ template<class F> constexpr F round_to_nearest_integer(F x) noexcept {
 template<class F> constexpr bits_t<F> ulp_distance(F a, F b) noexcept {
   // Map the sign-magnitude bits onto an order-preserving unsigned line.
   const auto ordered = [](F x) {
-    const bits_t<F> b = to_bits(x);
-    return (b & sign_mask<F>) ? sign_mask<F> - (b & ~sign_mask<F>) : sign_mask<F> + b;
+    const bits_t<F> bits = to_bits(x);
+    return (bits & sign_mask<F>) ? sign_mask<F> - (bits & ~sign_mask<F>) : sign_mask<F> + bits;
   };
   const bits_t<F> x = ordered(a), y = ordered(b);
   return x > y ? x - y : y - x;

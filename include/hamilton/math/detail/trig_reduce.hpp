@@ -5,6 +5,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 #include "fp.hpp"
@@ -99,8 +100,9 @@ constexpr reduced_angle reduce_huge(double x) noexcept {
   const int g = e - 1 + 63;
   std::array<std::uint64_t, 3> w{};
   for (int j = 0; j < 3; ++j) {
-    const int p = g + 64 * j, i = p >> 6, s = p & 63;
-    w[j] = s == 0 ? two_over_pi_bits[i] : (two_over_pi_bits[i] << s) | (two_over_pi_bits[i + 1] >> (64 - s));
+    const int p = g + 64 * j, i = p >> 6, s = p & 63;  // p >= 30, as e >= -32
+    w[std::size_t(j)] = s == 0 ? two_over_pi_bits[std::size_t(i)]
+                               : (two_over_pi_bits[std::size_t(i)] << s) | (two_over_pi_bits[std::size_t(i + 1)] >> (64 - s));
   }
   // P = m·(w0 w1 w2) mod 2^192 = quadrants·2^190: bits 191..190 are n mod 4, the rest the fraction
   const auto p0 = multiply_wide(m, w[0]), p1 = multiply_wide(m, w[1]), p2 = multiply_wide(m, w[2]);
