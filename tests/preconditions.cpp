@@ -17,6 +17,7 @@
 
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
+#include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rational.hpp>
@@ -521,4 +522,39 @@ TEST_CASE("renormalize keeps a long chain of float products within rotate's tole
     (void)rotate(q, vec3<float>{1, 0, 0});
     RC_ASSERT(counter.count() == 0);
   });
+}
+
+// The special values each function's comment states (functions.hpp, quaternion.hpp), at run
+// time: ±0, ±inf and NaN components.
+TEST_CASE("exp, log, sqrt, abs, arg of quaternions and complex numbers give the documented special values") {
+  using std::isnan;
+  constexpr double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double pi = 3.141592653589793;
+  precondition_counter counter;
+  using Q = quaternion<double>;
+  using C = complex<double>;
+  CHECK(exp(Q{-inf, 0, 0, 0}) == 0.0);
+  const Q e = exp(Q{inf, 0, 0, 0});
+  CHECK((e.w == inf && isnan(e.x) && isnan(e.y) && isnan(e.z)));
+  CHECK(all_nan(exp(Q{nan, 1, 0, 0})));
+  CHECK(all_nan(exp(Q{0, inf, 0, 0})));
+  CHECK(log(Q{0, 0, 0, 0}) == Q{-inf, 0, 0, 0});
+  CHECK(log(Q{-0.0, 0, 0, 0}) == Q{-inf, 0, 0, 0});
+  CHECK(log(Q{-1, 0, 0, 0}) == Q{0, pi, 0, 0});
+  CHECK(log(Q{inf, 0, 0, 0}) == Q{inf, 0, 0, 0});
+  CHECK(isnan(log(Q{nan, 0, 0, 0}).w));
+  CHECK(same_bits(sqrt(Q{-0.0, 0, 0, 0}), Q{-0.0, 0, 0, 0}));
+  CHECK(sqrt(Q{-4, 0, 0, 0}) == Q{0, 2, 0, 0});
+  CHECK(sqrt(Q{inf, 0, 0, 0}) == Q{inf, 0, 0, 0});
+  CHECK(sqrt(Q{-inf, 0, 0, 0}) == Q{0, inf, 0, 0});
+  CHECK(all_nan(sqrt(Q{nan, 0, 0, 0})));
+  CHECK(log(C{0, 0}) == C{-inf, 0});
+  CHECK(log(C{-0.0, 0}) == C{-inf, pi});
+  CHECK(same_bits(sqrt(C{-0.0, -0.0}), C{0, -0.0}));
+  CHECK(sqrt(C{-inf, 1}) == C{0, inf});
+  const C s = sqrt(C{inf, nan});
+  CHECK((s.re == inf && isnan(s.im)));
+  CHECK(abs(C{inf, nan}) == inf);
+  CHECK(arg(C{-0.0, -0.0}) == -pi);
+  CHECK(counter.count() == 0);
 }

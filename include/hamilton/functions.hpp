@@ -49,22 +49,27 @@ template<class T> constexpr T half_sum(const T& a, const T& b) {
 }  // namespace detail
 
 // Complex numbers
-/** |z| = hypot(re, im), without overflow or underflow. */
+/** |z| = hypot(re, im), without overflow or underflow; +inf if a part is infinite (even with a
+ *  NaN), else NaN if one is NaN. */
 template<real_field_scalar T> constexpr T abs(const complex<T>& z) { return math::hypot(z.re, z.im); }
-/** arg z = atan2(im, re), in [−π, π]. */
+/** arg z = atan2(im, re), in [−π, π], with atan2's signed zeros (arg(−0 − 0i) = −π). */
 template<real_field_scalar T> constexpr T arg(const complex<T>& z) { return math::atan2(z.im, z.re); }
-/** r (cos θ + i sin θ). `polar(1.0, pi / 6)` is the article's 30° turn. */
+/** r (cos θ + i sin θ). `polar(1.0, pi / 6)` is the article's 30° turn. An infinite or NaN θ
+ *  gives NaN parts; an infinite r gives inf·cos θ, inf·sin θ (NaN where that is inf·0). */
 template<real_field_scalar T> constexpr complex<T> polar(const T& r, const std::type_identity_t<T>& theta) {
   const math::sincos_result<T> sc = math::sincos(theta);
   return {r * sc.cos, r * sc.sin};
 }
-/** e^z = e^re (cos im + i sin im): `exp(complex<double>{0, pi}) + 1` is within an ulp of 0. */
+/** e^z = e^re (cos im + i sin im): `exp(complex<double>{0, pi}) + 1` is within an ulp of 0.
+ *  A NaN part gives NaN parts. */
 template<real_field_scalar T> constexpr complex<T> exp(const complex<T>& z) { return polar(math::exp(z.re), z.im); }
-/** The principal log z = log|z| + i arg z. log 0 is −inf + 0i. */
+/** The principal log z = log|z| + i arg z. log 0 is −inf + 0i (log(−0) is −inf + πi, after
+ *  atan2); an infinite part gives a real part +inf; NaN gives NaN. */
 template<real_field_scalar T> constexpr complex<T> log(const complex<T>& z) { return {math::log(abs(z)), arg(z)}; }
 /** The principal √z, with re ≥ 0, by the cancellation-free form: t = √((|re| + |z|)/2), then
  *  t + i im/(2t) for re ≥ 0, or |im|/(2t) ± i t (the sign of im) for re < 0 (Kahan, "Branch cuts
- *  for complex elementary functions", 1987). */
+ *  for complex elementary functions", 1987). √0 is 0 with im's sign; √(−inf + yi) is 0 + inf i;
+ *  √(inf + NaN i) is inf + NaN i. */
 template<real_field_scalar T> constexpr complex<T> sqrt(const complex<T>& z) {
   if (z.re == T(0) && z.im == T(0)) return {T(0), z.im};
   const T t = math::sqrt(detail::half_sum(math::detail::abs(z.re), abs(z)));
@@ -92,7 +97,9 @@ template<real_field_scalar T> constexpr complex<T> pow(const complex<T>& z, cons
 }
 
 // Quaternions: q = w + v, with |v| the length of the vector part and v̂ = v/|v|
-/** e^q = e^w (cos|v| + v̂ sin|v|), with sin|v|/|v| taken as a limit at |v| = 0. */
+/** e^q = e^w (cos|v| + v̂ sin|v|), with sin|v|/|v| taken as a limit at |v| = 0. e^(−inf) is 0;
+ *  e^(+inf) is inf in w and NaN in the vector part (inf·0); an infinite or NaN vector part or a NaN
+ *  w gives NaN components. */
 template<real_field_scalar T> constexpr quaternion<T> exp(const quaternion<T>& q) {
   const T a = detail::norm_of(q.x, q.y, q.z, T(0));
   const T e = math::exp(q.w);
@@ -100,7 +107,8 @@ template<real_field_scalar T> constexpr quaternion<T> exp(const quaternion<T>& q
   return {e * math::cos(a), q.x * s, q.y * s, q.z * s};
 }
 /** The principal log q = log|q| + v̂ atan2(|v|, w); for a negative real q, v̂ is i (as for complex
- *  numbers: log(−1) = iπ). log 0 is −inf. */
+ *  numbers: log(−1) = iπ). log 0 (either sign) is −inf; log(+inf) is +inf; a NaN component gives
+ *  a NaN real part (and NaN in the vector part if the NaN is there). */
 template<real_field_scalar T> constexpr quaternion<T> log(const quaternion<T>& q) {
   const T a = detail::norm_of(q.x, q.y, q.z, T(0));
   const T l = math::log(norm(q));
@@ -125,7 +133,8 @@ constexpr quaternion<T> pow(const quaternion<T>& q, I n) {
 }
 /** The principal √q, with w ≥ 0, as for complex numbers in the plane of 1 and v̂:
  *  t = √((|w| + |q|)/2), then t + v/(2t) for w ≥ 0, or |v|/(2t) + v̂ t for w < 0; the square
- *  root of a negative real −a is √a i. */
+ *  root of a negative real −a is √a i. √(±0) is ±0 (q itself), √(+inf) is +inf, √(−inf) is
+ *  inf i; a NaN component gives NaN components. */
 template<real_field_scalar T> constexpr quaternion<T> sqrt(const quaternion<T>& q) {
   if (detail::is_zero(q)) return q;
   const T a = detail::norm_of(q.x, q.y, q.z, T(0));
