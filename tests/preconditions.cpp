@@ -558,3 +558,21 @@ TEST_CASE("exp, log, sqrt, abs, arg of quaternions and complex numbers give the 
   CHECK(arg(C{-0.0, -0.0}) == -pi);
   CHECK(counter.count() == 0);
 }
+
+TEST_CASE("over the rationals, inverse(0), p / 0, q / 0 and rotate_exact(0, v) call the handler once and return zero") {
+  precondition_counter counter;
+  const quaternion<rational> p{1, 2, 3, 4};
+  CHECK(inverse(quaternion<rational>{}) == quaternion<rational>::zero());
+  CHECK(counter.take() == 1);
+  CHECK(p / quaternion<rational>{} == quaternion<rational>::zero());
+  CHECK(counter.take() == 1);
+  CHECK(p / rational(0) == quaternion<rational>::zero());
+  CHECK(counter.take() == 1);
+  CHECK(inverse(complex<rational>{}) == complex<rational>::zero());
+  CHECK(counter.take() == 1);
+  CHECK(rotate_exact(quaternion<rational>{}, vec3<rational>{1, 2, 3}) == vec3<rational>{0, 0, 0});
+  CHECK(counter.take() == 1);
+  CHECK(hamilton::pow(quaternion<int>{1, 1, 0, 0}, -2) == quaternion<int>::zero());
+  CHECK(counter.take() == 1);
+  CHECK(contains(counter.last(), "pow: a negative exponent"));
+}
