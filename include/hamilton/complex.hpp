@@ -146,6 +146,20 @@ template<class T> constexpr complex<T> divide(const complex<T>& a, const complex
     return scaled(complex<T>{r.re / n, r.im / n}, k - j);
   }
 }
+// a⁻¹ = a̅ / |a|² for a != 0, scaled as in divide (and without its products by 1 and 0).
+template<class T> constexpr complex<T> unchecked_inverse(const complex<T>& a) {
+  if constexpr (!is_ieee_scalar<T>) {
+    const T n = squared_norm(a);
+    return {T(a.re / n), T(-a.im / n)};
+  } else {
+    namespace fp = math::detail;
+    if (!fp::is_finite(largest_magnitude(a.re, a.im))) [[unlikely]] return divide(complex<T>::one(), a);
+    const int k = unit_exponent(a);
+    const complex<T> s = scaled(a, k);
+    const T n = squared_norm(s);
+    return scaled(complex<T>{s.re / n, -s.im / n}, k);
+  }
+}
 }  // namespace detail
 
 /** a⁻¹ = a̅ / |a|². Precondition: a != 0; `try_inverse` is the checked form (if a handler
@@ -155,12 +169,12 @@ template<field_scalar T> constexpr complex<T> inverse(const complex<T>& a) {
   if (!HAMILTON_CHECK(!detail::is_zero(a), "inverse: the complex number is zero")) {
     if constexpr (is_exact_scalar<T>) return complex<T>::zero();
   }
-  return detail::divide(complex<T>::one(), a);
+  return detail::unchecked_inverse(a);
 }
 /** a⁻¹, or nullopt when a == 0. */
 template<field_scalar T> constexpr std::optional<complex<T>> try_inverse(const complex<T>& a) {
   if (detail::is_zero(a)) return std::nullopt;
-  return detail::divide(complex<T>::one(), a);
+  return detail::unchecked_inverse(a);
 }
 /** a / b = a b̅ / |b|², scaled in floating point so that huge and tiny b work; within 3 eps |a/b|
  *  a part (tests/rotations.cpp). Precondition: b != 0 (if a handler returns: NaN parts in

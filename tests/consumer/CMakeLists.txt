@@ -6,6 +6,11 @@
 #   consumer.pkg_config        hamilton.pc gives -I to hamilton.hpp; a program built with it runs
 #                              (skipped when there is no pkg-config)
 #   consumer.add_subdirectory  hamilton as a subproject: every HAMILTON_BUILD_* option is OFF
+#   consumer.same_bits         the same-bits tests (tests/math/same_bits_*.cpp: math functions and
+#                              rotation tables) through find_package, built with -march=native and
+#                              no -ffp-contract of their own (and -mfma where that gives no FMA)
+#   consumer.same_bits_pkg_config  the same through hamilton.pc, with -O3 -march=native
+#                              (both skipped without Catch2; see same_bits/CMakeLists.txt)
 
 if(CMAKE_CROSSCOMPILING)
   message(STATUS "hamilton: consumer tests skipped (they run host programs; this build cross-compiles)")
@@ -65,3 +70,23 @@ set_tests_properties(consumer.pkg_config PROPERTIES LABELS consumer FIXTURES_REQ
 
 hamilton_consumer_test(add_subdirectory SOURCE add_subdirectory RUN
   ARGS -DHAMILTON_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+
+# The user's flags of the same-bits builds: -march=native where the compiler takes it (GCC and
+# Clang, on x86-64 and AArch64), which gives a target with FMA on most machines of today
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native HAMILTON_MARCH_NATIVE_WORKS)
+if(HAMILTON_MARCH_NATIVE_WORKS)
+  set(native -march=native)
+else()
+  set(native "")
+  message(STATUS "hamilton: ${CMAKE_CXX_COMPILER} does not take -march=native; consumer.same_bits* use its defaults")
+endif()
+hamilton_consumer_test(same_bits SOURCE same_bits RUN NEEDS_INSTALL
+  ARGS -DCMAKE_PREFIX_PATH=${prefix} -DHAMILTON_EXPECTED_DIR=${prefix}/${CMAKE_INSTALL_DATADIR}/cmake/hamilton
+       -DHAMILTON_USER_FLAGS=${native})
+hamilton_consumer_test(same_bits_pkg_config SOURCE same_bits RUN NEEDS_INSTALL
+  ARGS -DCMAKE_PREFIX_PATH=${prefix} -DHAMILTON_VIA=pkg-config -DHAMILTON_EXPECTED_PREFIX=${prefix}
+       "-DHAMILTON_USER_FLAGS=-O3 ${native}")
+# Each builds the same-bits tests, one file at a time: some 100 s of GCC 12, minutes on a busy machine
+set_tests_properties(consumer.same_bits consumer.same_bits_pkg_config PROPERTIES
+  SKIP_REGULAR_EXPRESSION "SKIPPED: no " TIMEOUT 1500)

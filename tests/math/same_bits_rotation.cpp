@@ -1,0 +1,201 @@
+// tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
+// compile time and at run time: rotation matrices from an axis and an angle (the first 360
+// entries one degree apart), quaternion and complex products, rotate, slerp, normalize
+// (1024-entry constexpr tables against the same calls on opaque inputs).
+#include "same_bits.hpp"
+
+#include <hamilton.hpp>
+
+namespace {
+using hamilton::complex;
+using hamilton::quaternion;
+using hamilton::vec3;
+using same_bits::rng;
+
+// 1024 entries a table (the math functions have 4096): enough to see a contraction (hundreds of
+// the 2048 run-time results of each case differ under -ffp-contract=fast), and this file compiles
+// in some 25 s with GCC 12 (80 s with 4096)
+constexpr std::size_t table_size = 1024;
+
+// ---- Inputs: finite, and within every function's precondition (a violated one would stop the
+// compilation); magnitudes 2^-30..2^30 besides the uniform ones, so that products neither
+// overflow nor underflow, which GCC refuses in a constant expression.
+template<class F> constexpr F uniform(rng& r, double lo, double hi) { return F(lo + (hi - lo) * r.unit()); }
+template<class F> constexpr F component(rng& r, std::size_t i) {
+  return i % 4 == 3 ? same_bits::random_exponent<F>(r, -30, 30) : uniform<F>(r, -1, 1);
+}
+template<class F> constexpr std::array<F, table_size> angles(std::uint64_t seed) {
+  std::array<F, table_size> v{};
+  rng r{seed};
+  for (std::size_t i = 0; i < table_size; ++i)
+    v[i] = i < 360 ? F(i) * F(0x1.1df46a2529d39p-6) : i % 8 == 7 ? same_bits::random_exponent<F>(r, -30, 10)
+                                                                 : uniform<F>(r, -12.566370614359172, 12.566370614359172);
+  return v;
+}
+template<class F> constexpr std::array<vec3<F>, table_size> vectors(std::uint64_t seed) {
+  std::array<vec3<F>, table_size> v{};
+  rng r{seed};
+  for (std::size_t i = 0; i < table_size; ++i) {
+    v[i] = {component<F>(r, i), uniform<F>(r, -1, 1), uniform<F>(r, -1, 1)};
+    if (v[i] == vec3<F>{}) v[i].y = F(1);  // an axis is not zero
+  }
+  v[0] = {F(0), F(0), F(1)};
+  v[1] = {F(1), F(0), F(0)};
+  return v;
+}
+template<class F> constexpr std::array<quaternion<F>, table_size> quaternions(std::uint64_t seed) {
+  std::array<quaternion<F>, table_size> v{};
+  rng r{seed};
+  for (std::size_t i = 0; i < table_size; ++i) {
+    v[i] = {component<F>(r, i), uniform<F>(r, -1, 1), uniform<F>(r, -1, 1), uniform<F>(r, -1, 1)};
+    if (v[i] == quaternion<F>::zero()) v[i].w = F(1);
+  }
+  return v;
+}
+template<class F> constexpr std::array<quaternion<F>, table_size> unit_quaternions(std::uint64_t seed) {
+  std::array<quaternion<F>, table_size> v = quaternions<F>(seed);
+  for (quaternion<F>& q : v) q = normalize(q);
+  return v;
+}
+
+// slerp's second quaternion and its parameter; one in four is close to the first quaternion
+template<class F> struct slerp_end {
+  quaternion<F> q;
+  F t;
+};
+template<class F> constexpr std::array<slerp_end<F>, table_size> slerp_ends(const std::array<quaternion<F>, table_size>& p,
+                                                                            std::uint64_t seed) {
+  std::array<slerp_end<F>, table_size> v{};
+  rng r{seed};
+  const std::array<quaternion<F>, table_size> q = unit_quaternions<F>(seed + 1);
+  for (std::size_t i = 0; i < table_size; ++i) {
+    const F t = i % 16 == 0 ? F(0) : i % 16 == 1 ? F(1) : uniform<F>(r, 0, 1);
+    if (i % 4 == 3) {
+      const F e = same_bits::random_exponent<F>(r, -20, -4);
+      v[i] = {normalize(p[i] + quaternion<F>{e, -e, e / 2, e / 4}), t};
+    } else {
+      v[i] = {q[i], t};
+    }
+  }
+  return v;
+}
+
+// ---- The tables
+template<class F> struct rotation_table {
+  using scalar = F;
+  static constexpr std::array<F, table_size> a = angles<F>(41);
+  static constexpr std::array<vec3<F>, table_size> b = vectors<F>(42);
+  static constexpr hamilton::mat3<F> f(F angle, const vec3<F>& axis) { return to_matrix(from_axis_angle(axis, angle)); }
+};
+template<class F> struct axis_angle_quaternion {
+  using scalar = F;
+  static constexpr std::array<F, table_size> a = angles<F>(43);
+  static constexpr std::array<vec3<F>, table_size> b = vectors<F>(44);
+  static constexpr quaternion<F> f(F angle, const vec3<F>& axis) { return from_axis_angle(axis, angle); }
+};
+template<class F> struct quaternion_product {
+  static constexpr std::array<quaternion<F>, table_size> a = quaternions<F>(45), b = quaternions<F>(46);
+  using scalar = F;
+  static constexpr quaternion<F> f(const quaternion<F>& p, const quaternion<F>& q) { return p * q; }
+};
+template<class F> struct rotation_composition {
+  static constexpr std::array<quaternion<F>, table_size> a = unit_quaternions<F>(47), b = unit_quaternions<F>(48);
+  using scalar = F;
+  static constexpr quaternion<F> f(const quaternion<F>& p, const quaternion<F>& q) { return p * q * conjugate(p); }
+};
+template<class F> struct complex_product {
+  static constexpr std::array<complex<F>, table_size> a = [] {
+    std::array<complex<F>, table_size> v{};
+    rng r{49};
+    for (std::size_t i = 0; i < table_size; ++i) v[i] = {component<F>(r, i), uniform<F>(r, -1, 1)};
+    return v;
+  }();
+  static constexpr std::array<complex<F>, table_size> b = [] {
+    std::array<complex<F>, table_size> v{};
+    rng r{50};
+    for (std::size_t i = 0; i < table_size; ++i) v[i] = {uniform<F>(r, -1, 1), component<F>(r, i)};
+    return v;
+  }();
+  using scalar = F;
+  static constexpr complex<F> f(const complex<F>& p, const complex<F>& q) { return p * q; }
+};
+template<class F> struct rotated_vector {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = unit_quaternions<F>(51);
+  static constexpr std::array<vec3<F>, table_size> b = vectors<F>(52);
+  static constexpr vec3<F> f(const quaternion<F>& q, const vec3<F>& v) { return rotate(q, v); }
+};
+template<class F> struct rotation_matrix {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = unit_quaternions<F>(53);
+  static constexpr std::array<F, table_size> b{};
+  static constexpr hamilton::mat3<F> f(const quaternion<F>& q, F) { return to_matrix(q); }
+};
+template<class F> struct slerp_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = unit_quaternions<F>(54);
+  static constexpr std::array<slerp_end<F>, table_size> b = slerp_ends<F>(a, 55);
+  static constexpr quaternion<F> f(const quaternion<F>& p, const slerp_end<F>& e) { return slerp(p, e.q, e.t); }
+};
+template<class F> struct normalize_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = quaternions<F>(56);
+  static constexpr std::array<F, table_size> b{};
+  static constexpr quaternion<F> f(const quaternion<F>& q, F) { return normalize(q); }
+};
+}  // namespace
+
+TEST_CASE("rotation table double: to_matrix(from_axis_angle(axis, angle)) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotation_table<double>>() == 0);
+}
+TEST_CASE("rotation table float: to_matrix(from_axis_angle(axis, angle)) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotation_table<float>>() == 0);
+}
+TEST_CASE("from_axis_angle double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<axis_angle_quaternion<double>>() == 0);
+}
+TEST_CASE("from_axis_angle float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<axis_angle_quaternion<float>>() == 0);
+}
+TEST_CASE("quaternion product double: p * q at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<quaternion_product<double>>() == 0);
+}
+TEST_CASE("quaternion product float: p * q at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<quaternion_product<float>>() == 0);
+}
+TEST_CASE("rotation composition double: p * q * conjugate(p) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotation_composition<double>>() == 0);
+}
+TEST_CASE("rotation composition float: p * q * conjugate(p) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotation_composition<float>>() == 0);
+}
+TEST_CASE("complex product double: p * q at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<complex_product<double>>() == 0);
+}
+TEST_CASE("complex product float: p * q at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<complex_product<float>>() == 0);
+}
+TEST_CASE("rotate double: rotate(q, v) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotated_vector<double>>() == 0);
+}
+TEST_CASE("rotate float: rotate(q, v) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<rotated_vector<float>>() == 0);
+}
+TEST_CASE("to_matrix double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<rotation_matrix<double>>() == 0);
+}
+TEST_CASE("to_matrix float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<rotation_matrix<float>>() == 0);
+}
+TEST_CASE("slerp double: slerp(p, q, t) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<slerp_case<double>>() == 0);
+}
+TEST_CASE("slerp float: slerp(p, q, t) at compile time equals run time bit for bit") {
+  CHECK(same_bits::mismatches<slerp_case<float>>() == 0);
+}
+TEST_CASE("normalize double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<normalize_case<double>>() == 0);
+}
+TEST_CASE("normalize float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<normalize_case<float>>() == 0);
+}
