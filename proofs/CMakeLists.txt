@@ -6,3 +6,6 @@ add_library(hamilton_proofs OBJECT
 target_link_libraries(hamilton_proofs PRIVATE hamilton::hamilton hamilton_project_options)
 
 add_subdirectory(compile_fail)
+target_sources(hamilton_proofs PRIVATE contract_mode.cpp user_contract.cpp)
+# The 4096-entry rotation-matrix tables under the default constexpr limits
+target_sources(hamilton_proofs PRIVATE rotation_table.cpp)

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 
 namespace {
@@ -33,6 +34,36 @@ static_assert(close(from_axis_angle(vd{0, 1, 0}, pi).w, 0.0, 0x1p-52) && from_ax
               "a half turn about y is j (within an ulp of π)");
 static_assert(!try_from_axis_angle(vd{0, 0, 0}, 1.0).has_value() && try_from_axis_angle(vd{1, 0, 0}, 1.0).has_value(),
               "try_from_axis_angle: nullopt for a zero axis");
+
+// The axis: a unit one comes through exactly, any other is divided by its norm, also where that
+// norm would overflow or be subnormal; an infinite or NaN one is refused (try_from_axis_angle's
+// nullopt here; from_axis_angle's precondition in compile_fail/from_axis_angle_*_axis.cpp)
+constexpr double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+constexpr hamilton::math::sincos_result<double> half_of_1 = hamilton::math::sincos(0.5);
+static_assert(squared_norm(vd{0, 0.6, 0.8}) == 1 && from_axis_angle(vd{0, 0.6, 0.8}, 1.0) == qd{half_of_1.cos, 0, 0.6 * half_of_1.sin, 0.8 * half_of_1.sin},
+              "an axis whose |axis|² rounds to 1 is taken as it is: u = axis, exactly (axis/1 is axis)");
+static_assert(from_axis_angle(vd{0x3p1000, 0x4p1000, 0}, 1.0) == from_axis_angle(vd{3, 4, 0}, 1.0) &&
+                  from_axis_angle(vd{0x3p-1070, 0x4p-1070, 0}, 1.0) == from_axis_angle(vd{3, 4, 0}, 1.0) &&
+                  from_axis_angle(vd{0x1p1023, 0x1p1023, 0x1p1023}, 1.0) == from_axis_angle(vd{1, 1, 1}, 1.0),
+              "a huge or subnormal axis gives the bits of the same direction at ordinary size (scaled by a power of two)");
+static_assert(from_axis_angle(vec3<float>{0x3p100f, 0x4p100f, 0}, 1.0f) == from_axis_angle(vec3<float>{3, 4, 0}, 1.0f) &&
+                  from_axis_angle(vec3<float>{0x3p-140f, 0x4p-140f, 0}, 1.0f) == from_axis_angle(vec3<float>{3, 4, 0}, 1.0f),
+              "the same in float");
+static_assert(fp::sign_bit(from_axis_angle(vd{-0.0, 0, 1}, 1.0).x) && !fp::sign_bit(from_axis_angle(vd{0, 0, 1}, 1.0).x) &&
+                  fp::sign_bit(from_axis_angle(vd{0, 0, 1}, -1.0).x),
+              "a ±0 axis component gives ±0 · sin(θ/2)");
+static_assert(!try_from_axis_angle(vd{inf, 1, 0}, 1.0).has_value() && !try_from_axis_angle(vd{0, -inf, 0}, 1.0).has_value() &&
+                  !try_from_axis_angle(vd{1, 0, nan}, 1.0).has_value() && !try_from_axis_angle(vd{-0.0, 0, -0.0}, 1.0).has_value() &&
+                  !try_from_axis_angle(vec3<float>{std::numeric_limits<float>::infinity(), 0, 0}, 1.0f).has_value(),
+              "try_from_axis_angle: nullopt for an infinite, NaN or (±)zero axis");
+static_assert([] {
+  for (const qd q : {from_axis_angle(vd{0, 0, 1}, nan), from_axis_angle(vd{1, 2, 3}, -inf), from_axis_angle(vd{0x1p-1070, 0, 0}, inf)})
+    if (!(fp::is_nan(q.w) && fp::is_nan(q.x) && fp::is_nan(q.y) && fp::is_nan(q.z))) return false;
+  return true;
+}(), "a NaN or infinite angle gives four NaNs, also in constant evaluation (no arithmetic on the NaN)");
+static_assert(*try_from_axis_angle(vd{1, 2, 3}, 0.7) == from_axis_angle(vd{1, 2, 3}, 0.7) &&
+                  *try_from_axis_angle(vd{0x1p-1074, 0, 0}, 0.7) == from_axis_angle(vd{1, 0, 0}, 0.7),
+              "try_from_axis_angle is from_axis_angle elsewhere, bit for bit");
 static_assert(normalize(qd{0, 3, 0, 4}) == qd{0, 0.6, 0, 0.8} && !try_normalize(qd{}).has_value(), "normalize, try_normalize");
 static_assert(within_ulps(normalize(qd{0x1p1000, 0, 0x1p1000, 0}).y, std::numbers::sqrt2 / 2, 1), "normalize a huge quaternion");
 
@@ -104,4 +135,27 @@ static_assert(close(angular_distance(samples[3], samples[3]), 0, 0x1p-52) &&
               "q and −q are the same rotation (p̄p rounds to within an ulp of 1)");
 static_assert(within_ulps(angular_distance(from_axis_angle(vd{0, 0, 1}, 0.5), from_axis_angle(vd{0, 0, 1}, 2.0)), 1.5, 4),
               "rotations about one axis are their angles' difference apart");
+
+// angular_distance does not need unit quaternions: 2 atan2(|vec(p̄q)|, |Re(p̄q)|) does not depend
+// on |p| and |q|. Non-unit, huge, tiny and subnormal inputs give the angle of their directions.
+static_assert(for_all_pairs([](qd p, qd q) {
+                return close(angular_distance(p * 3.0, q * 0.25), angular_distance(p, q), 4 * 0x1p-52) &&
+                       close(angular_distance(p + q, q * 7.0), angular_distance(normalize(p + q), q), 4 * 0x1p-52);
+              }),
+              "angular_distance of non-unit quaternions is that of their normalized forms, within 4 eps");
+static_assert(for_all_pairs([](qd p, qd q) { return angular_distance(p, q * 2.0) == angular_distance(p, q); }),
+              "a power-of-two scale changes no bit: angular_distance(p, 2q) == angular_distance(p, q)");
+static_assert(for_all_pairs([](qd p, qd q) {
+                return angular_distance(p * 0x1p1000, q * 0x1p-1000) == angular_distance(p, q) &&
+                       angular_distance(p * 0x1p-1060, q * 0x1p1020) == angular_distance(p * 0x1p-1060 * 0x1p1000 * 0x1p60, q);
+              }),
+              "huge, tiny and subnormal p and q (p̄q would overflow or underflow) give the angle of their directions");
+static_assert(angular_distance(qd{1, -0.0, 0, -0.0}, qd{-1, 0, -0.0, 0}) == 0 && angular_distance(qd{2, 0, 0, 0}, qd{0, 0, 0, 5}) == pi,
+              "signs of zero do not matter; orthogonal quaternions are π apart");
+static_assert(angular_distance(qd{inf, 1, 0, 0}, qd{1, 0, 0, 0}) == 0 &&
+                  within_ulps(angular_distance(qd{inf, -inf, 0, 0}, qd{1, 0, 0, 0}), pi / 2, 1) &&
+                  angular_distance(qd{0, 0, -inf, 0}, qd{0, 0, 3, 0}) == 0,
+              "an infinite quaternion stands for the direction of its infinite components (C's Annex G)");
+static_assert(fp::is_nan(angular_distance(qd{nan, 0, 0, 1}, qd{1, 0, 0, 0})) && fp::is_nan(angular_distance(qd{1, 0, 0, 0}, qd{1, 0, nan, inf})),
+              "a NaN component gives NaN, with no arithmetic on it (constant evaluation allows that)");
 }  // namespace

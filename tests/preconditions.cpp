@@ -328,7 +328,7 @@ template<class F> void from_axis_angle_with_a_zero_axis_calls_the_handler_once()
   precondition_counter counter;
   (void)hamilton::from_axis_angle(axis, theta);
   RC_ASSERT(counter.count() == 1);
-  RC_ASSERT(contains(counter.last(), "axis"));
+  RC_ASSERT(contains(counter.last(), "from_axis_angle: the axis is zero, infinite or NaN"));
 }
 
 // One call even when both are non-unit: slerp checks both in one precondition.
@@ -388,8 +388,10 @@ template<class F> void try_from_axis_angle_is_nullopt_for_a_zero_axis_and_from_a
 }
 
 // NaN propagates (DESIGN.md, error policy: NaN in, NaN out, as in C), and a NaN passes the
-// preconditions: no handler call. The oracle is that contract; where an output does not depend
-// on the NaN input, the test says what it is instead.
+// preconditions: no handler call. The exception is from_axis_angle's axis, which must be a
+// finite direction (so that a bad axis fails constant evaluation at the precondition, not inside
+// the math): a NaN there calls the handler once, and the result is still NaN. The oracle is that
+// contract; where an output does not depend on the NaN input, the test says what it is instead.
 
 // normalize: |q| is NaN, so every component q_i / |q| is.
 template<class F> void normalize_of_a_nan_is_nan() {
@@ -415,13 +417,15 @@ template<class F> void from_axis_angle_of_a_nan_is_nan() {
   const F theta = *some_angle<F>();
   precondition_counter counter;
   const quaternion<F> a = hamilton::from_axis_angle(axis, bad_angle);
+  RC_ASSERT(counter.take() == 0);  // a NaN or infinite angle is no violation: NaN out
   const quaternion<F> b = hamilton::from_axis_angle(bad_axis, theta);
+  RC_ASSERT(counter.take() == 1);  // a NaN axis violates the precondition (finite, not zero), once
+  RC_ASSERT(contains(counter.last(), "from_axis_angle: the axis is zero, infinite or NaN"));
   RC_LOG() << "from_axis_angle(" << axis << ", " << hamilton_test::show_scalar(bad_angle) << ") = " << a << "\nfrom_axis_angle(" << bad_axis
            << ", " << hamilton_test::show_scalar(theta) << ") = " << b << '\n';
   RC_ASSERT(all_nan(a));
   RC_ASSERT(std::isnan(b.x) && std::isnan(b.y) && std::isnan(b.z));
   RC_ASSERT(b.w == hamilton::math::cos(theta / F(2)));
-  RC_ASSERT(counter.count() == 0);
 }
 
 // slerp: a NaN component in p or q makes Ω NaN, and a NaN t the coefficients: four NaNs. The
@@ -473,7 +477,7 @@ HAMILTON_BOTH_TYPES("try_from_axis_angle(0, θ) is nullopt and try_from_axis_ang
                     try_from_axis_angle_is_nullopt_for_a_zero_axis_and_from_axis_angle_elsewhere)
 HAMILTON_BOTH_TYPES("normalize(q) and try_normalize(q) with a NaN component are NaN in every component, no handler call",
                     normalize_of_a_nan_is_nan)
-HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; with a NaN axis component x, y, z are NaN and w is cos(θ/2)",
+HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; with a NaN axis component (one handler call) x, y, z are NaN and w is cos(θ/2)",
                     from_axis_angle_of_a_nan_is_nan)
 HAMILTON_BOTH_TYPES("slerp with a NaN in p, q or t is all NaN, but exactly p at t = 0 and q at t = 1; no handler call",
                     slerp_of_a_nan_is_nan)

@@ -2,6 +2,7 @@
 // and the angle between two rotations. Layer 7: includes quaternion.hpp and math/.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <type_traits>
 
@@ -24,37 +25,95 @@ struct axis_angle {
 };
 
 namespace detail {
-template<class T> constexpr quaternion<T> unchecked_from_axis_angle(const vec3<T>& axis, const T& angle) {
-  // u = axis/|axis| first, so that a unit axis comes through exactly; scaled by a power of two
-  // first where |axis| would overflow or be subnormal (see normalizing_exponent)
-  const int k = normalizing_exponent(largest_magnitude(axis.x, axis.y, axis.z));
-  const vec3<T> a{scaled_by(axis.x, k), scaled_by(axis.y, k), scaled_by(axis.z, k)};
-  const T n = norm(a);
+// The largest finite value: -largest_finite <= x <= largest_finite tests x finite with comparisons
+// only, which constant evaluation allows on NaN.
+template<class T> inline constexpr T largest_finite = std::numeric_limits<T>::max();
+
+// The axis is a direction: every component finite (not NaN), and not all zero. Comparisons
+// only, which constant evaluation allows on NaN.
+template<class T> constexpr bool is_direction(const vec3<T>& a) {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  return -inf < a.x && a.x < inf && -inf < a.y && a.y < inf && -inf < a.z && a.z < inf &&
+         !(a.x == T(0) && a.y == T(0) && a.z == T(0));
+}
+
+// The uncommon inputs, out of the common path: huge, tiny or subnormal axes, scaled by a power
+// of two first (see normalizing_exponent) so that |axis| is finite and of full precision; a NaN
+// or infinite angle, whose sine and cosine are NaN: four NaNs, with no arithmetic on them
+// (constant evaluation refuses it); and, if a precondition handler returns, a zero or NaN axis
+// gives u = NaN (as axis/|axis| would: 0/0), an infinite one the direction of its infinite
+// components (C's Annex G reads an infinite value as a direction: ±1 where a component is ±inf,
+// 0 elsewhere, normalized).
+template<class T> constexpr quaternion<T> from_uncommon_axis_angle(const vec3<T>& axis, const T& angle) {
+  namespace fp = math::detail;
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  const bool direction = is_direction(axis);
+  HAMILTON_EXPECTS(direction, "from_axis_angle: the axis is zero, infinite or NaN");
+  if (!fp::is_finite(angle)) return {nan, nan, nan, nan};
+  vec3<T> u{};
+  if (direction) [[likely]] {
+    const int k = normalizing_exponent(largest_magnitude(axis.x, axis.y, axis.z));
+    const vec3<T> a{scaled_by(axis.x, k), scaled_by(axis.y, k), scaled_by(axis.z, k)};
+    const T n = norm(a);
+    u = {a.x / n, a.y / n, a.z / n};
+  } else if (fp::is_nan(axis.x) || fp::is_nan(axis.y) || fp::is_nan(axis.z) ||
+             (axis.x == T(0) && axis.y == T(0) && axis.z == T(0))) {
+    u = {nan, nan, nan};
+  } else {
+    const vec3<T> d{sign_at_infinity(axis.x), sign_at_infinity(axis.y), sign_at_infinity(axis.z)};
+    const T n = math::sqrt(squared_norm(d));
+    u = {d.x / n, d.y / n, d.z / n};
+  }
   const math::sincos_result<T> half = math::sincos(angle / T(2));
-  return {half.cos, a.x / n * half.sin, a.y / n * half.sin, a.z / n * half.sin};
+  if (fp::is_nan(u.x)) return {half.cos, nan, nan, nan};
+  return {half.cos, u.x * half.sin, u.y * half.sin, u.z * half.sin};
+}
+
+// cos(θ/2) + u sin(θ/2), u = axis/|axis|. The common inputs (a finite angle, an axis in the plain
+// range) take one test and the plain |axis| (plain_norm: exactly 1, with no square root, for a
+// unit axis, and a/1 is a: the same bits as the division); the others from_uncommon_axis_angle,
+// which also checks the precondition: a common axis meets it.
+template<class T> constexpr quaternion<T> axis_angle_quaternion(const vec3<T>& axis, const T& angle) {
+  const T n = plain_norm(axis.x, axis.y, axis.z, T(0));
+  if (n > T(0) && -largest_finite<T> <= angle && angle <= largest_finite<T>) [[likely]] {
+    const math::sincos_result<T> half = math::sincos(angle / T(2));
+    return {half.cos, axis.x / n * half.sin, axis.y / n * half.sin, axis.z / n * half.sin};
+  }
+  return from_uncommon_axis_angle(axis, angle);
 }
 }  // namespace detail
 
 /** The unit quaternion cos(θ/2) + u sin(θ/2) of the rotation by θ about the axis u = axis/|axis|
- *  (which need not be unit). Precondition: axis != 0; `try_from_axis_angle` is the checked
- *  form. `from_axis_angle(vec3<double>{0, 0, 1}, pi / 2)` turns x into y. */
+ *  (which need not be unit: huge and subnormal axes work too). A unit axis comes through
+ *  exactly. Precondition: the axis is finite and not zero (a NaN or infinite component violates
+ *  it, and fails constant evaluation there); `try_from_axis_angle` is the checked form.
+ *  `from_axis_angle(vec3<double>{0, 0, 1}, pi / 2)` turns x into y.
+ *  Special values: a ±0 component gives a zero of u of that sign; a NaN or infinite angle gives
+ *  NaN in all four components (also in constant evaluation). If a precondition handler returns: a zero or NaN axis gives
+ *  (cos(θ/2), NaN, NaN, NaN); an infinite one turns about the direction of its infinite
+ *  components, as C's Annex G reads an infinite value: (inf, 1, 0) is the axis (1, 0, 0), and
+ *  (inf, −inf, 0) is (1, −1, 0)/√2. */
 template<real_field_scalar T>
 constexpr quaternion<T> from_axis_angle(const vec3<T>& axis, const std::type_identity_t<T>& angle) {
-  HAMILTON_EXPECTS(!(axis == vec3<T>{T(0), T(0), T(0)}), "the rotation axis is not zero");
-  return detail::unchecked_from_axis_angle(axis, angle);
+  return detail::axis_angle_quaternion(axis, angle);
 }
-/** from_axis_angle(axis, angle), or nullopt when axis == 0. */
+/** from_axis_angle(axis, angle), or nullopt when the axis is zero, infinite or has a NaN
+ *  component (that is, where from_axis_angle's precondition fails). */
 template<real_field_scalar T>
 constexpr std::optional<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, const std::type_identity_t<T>& angle) {
-  if (axis == vec3<T>{T(0), T(0), T(0)}) return std::nullopt;
-  return detail::unchecked_from_axis_angle(axis, angle);
+  if (!detail::is_direction(axis)) return std::nullopt;
+  return detail::axis_angle_quaternion(axis, angle);
 }
 
 /** The axis and angle of a unit quaternion: angle = 2 atan2(|v|, w) in [0, 2π], axis = v/|v|
  *  (x when the rotation is the identity). `to_axis_angle(from_axis_angle(u, θ))` gives u and θ
- *  back for θ in [0, 2π). Precondition: q is unit (as for `rotate`). */
+ *  back for θ in [0, 2π). Precondition: q is unit (as for `rotate`; an infinite component
+ *  violates it). Special values: signed zeros follow atan2 (w = −1 with a zero vector part is
+ *  the angle 2π, axis x); a NaN component passes the check and gives a NaN angle (with the axis
+ *  x if the NaN is in the vector part). */
 template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quaternion<T>& q) {
-  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(q)), "the quaternion is a unit quaternion");
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_axis_angle: q is not a unit quaternion", "|q|^2",
+                         squared_norm(q));
   const vec3<T> v = vec(q);
   const T s = norm(v);
   const T angle = T(2) * math::atan2(s, q.w);
@@ -62,13 +121,44 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
   return {{v.x / s, v.y / s, v.z / s}, angle};
 }
 
-/** The angle in [0, π] of the rotation that takes unit p to unit q, 2 atan2(|vec(p̄q)|, |Re(p̄q)|):
- *  `angular_distance(p, -p) == 0`. Precondition: p and q are unit. */
-template<real_field_scalar T> constexpr T angular_distance(const quaternion<T>& p, const quaternion<T>& q) {
-  HAMILTON_EXPECTS(detail::is_unit_squared_norm(squared_norm(p)) && detail::is_unit_squared_norm(squared_norm(q)),
-                   "the quaternions are unit quaternions");
+namespace detail {
+// A quaternion of q's direction whose largest component is in [1, 2]: for a finite q, q scaled
+// by a power of two (see unit_exponent); for an infinite one (no NaN), the direction of its
+// infinite components, as C's Annex G reads an infinite value.
+template<class T> constexpr quaternion<T> scaled_direction(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  if (!fp::is_inf(q.w) && !fp::is_inf(q.x) && !fp::is_inf(q.y) && !fp::is_inf(q.z)) return scaled(q, unit_exponent(q));
+  return {sign_at_infinity(q.w), sign_at_infinity(q.x), sign_at_infinity(q.y), sign_at_infinity(q.z)};
+}
+// 2 atan2(|vec(p̄q)|, |Re(p̄q)|), where p̄q neither overflows nor underflows.
+template<class T> constexpr T angle_of_quotient(const quaternion<T>& p, const quaternion<T>& q) {
   const quaternion<T> d = conjugate(p) * q;
   return T(2) * math::atan2(norm(vec(d)), math::detail::abs(d.w));
+}
+// The uncommon inputs of angular_distance, out of the common path: zero (the precondition),
+// NaN, infinite, huge or tiny components.
+template<class T> constexpr T angular_distance_uncommon(const quaternion<T>& p, const quaternion<T>& q) {
+  HAMILTON_EXPECTS(!is_zero(p) && !is_zero(q), "angular_distance: p or q is zero");
+  namespace fp = math::detail;
+  if (fp::is_nan(p.w) || fp::is_nan(p.x) || fp::is_nan(p.y) || fp::is_nan(p.z) || fp::is_nan(q.w) || fp::is_nan(q.x) ||
+      fp::is_nan(q.y) || fp::is_nan(q.z))
+    return std::numeric_limits<T>::quiet_NaN();
+  return angle_of_quotient(scaled_direction(p), scaled_direction(q));
+}
+}  // namespace detail
+
+/** The angle in [0, π] of the rotation that takes p to q, 2 atan2(|vec(p̄q)|, |Re(p̄q)|), which
+ *  does not depend on the norms of p and q: they need not be unit. `angular_distance(p, -p) == 0`,
+ *  `angular_distance(p, 2 * q) == angular_distance(p, q)`. Precondition: p and q are not zero.
+ *  Huge and tiny p and q work (scaled by powers of two, exactly); signs of zero do not matter; a
+ *  NaN component gives NaN; an infinite quaternion stands for the direction of its infinite
+ *  components (C's Annex G: (inf, 1, 0, 0) is the direction 1). If a precondition handler
+ *  returns: 0 for a zero p or q. */
+template<real_field_scalar T> constexpr T angular_distance(const quaternion<T>& p, const quaternion<T>& q) {
+  if (!detail::below_plain_bound(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z) || squared_norm(p) < detail::plain_floor<T> ||
+      squared_norm(q) < detail::plain_floor<T>) [[unlikely]]
+    return detail::angular_distance_uncommon(p, q);
+  return detail::angle_of_quotient(p, q);
 }
 
 }  // namespace hamilton

@@ -175,9 +175,7 @@ template<class T> constexpr quaternion<T> all_nan() {
 // The direction of q's infinite components, as C's Annex G treats an infinite complex number:
 // ±1 where a component is ±inf, +0 or −0 (its sign) where it is finite.
 template<class T> constexpr quaternion<T> infinite_direction(const quaternion<T>& q) {
-  namespace fp = math::detail;
-  const auto d = [](const T& c) { return fp::copy_sign(fp::is_inf(c) ? T(1) : T(0), c); };
-  return {d(q.w), d(q.x), d(q.y), d(q.z)};
+  return {sign_at_infinity(q.w), sign_at_infinity(q.x), sign_at_infinity(q.y), sign_at_infinity(q.z)};
 }
 // q⁻¹ for q != 0. Exact scalars (and other non-IEEE types): q̄ / |q|². float and double:
 // q⁻¹ = (s̄ / |s|²) 2^k with s = q 2^k as above, rounded once more only if the result is
@@ -309,14 +307,21 @@ template<class T> constexpr quaternion<T> normalize_non_finite(const quaternion<
   const T n = math::sqrt(squared_norm(d));
   return {d.w / n, d.x / n, d.y / n, d.z / n};
 }
-// s / |s| for s = q 2^k, the power of two that keeps |s| finite and of full precision when |q|
-// would overflow or be subnormal (k = 0 otherwise, the plain q / |q|).
-template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
+// The uncommon inputs of normalize: s / |s| for s = q 2^k, the power of two that keeps |s|
+// finite and of full precision when |q| would overflow or be subnormal; inf and NaN apart.
+template<class T> constexpr quaternion<T> normalize_uncommon(const quaternion<T>& q) {
   const T m = largest_magnitude(q.w, q.x, q.y, q.z);
-  if (!math::detail::is_finite(m)) [[unlikely]] return normalize_non_finite(q);
+  if (!math::detail::is_finite(m)) return normalize_non_finite(q);
   const quaternion<T> s = scaled(q, normalizing_exponent(m));
   const T n = norm(s);
   return {s.w / n, s.x / n, s.y / n, s.z / n};
+}
+// q / |q|: the plain formula where plain_norm applies (one test; no square root for a unit q),
+// the same bits as the scaled form there; the rest apart.
+template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
+  const T n = plain_norm(q.w, q.x, q.y, q.z);
+  if (n > T(0)) [[likely]] return {q.w / n, q.x / n, q.y / n, q.z / n};
+  return normalize_uncommon(q);
 }
 }  // namespace detail
 

@@ -88,19 +88,25 @@ template<class T> constexpr vec3<T> normalize_non_finite(const vec3<T>& a) {
     constexpr T n = std::numeric_limits<T>::quiet_NaN();
     return {n, n, n};
   }
-  const auto d = [](const T& c) { return fp::copy_sign(fp::is_inf(c) ? T(1) : T(0), c); };
-  const vec3<T> u{d(a.x), d(a.y), d(a.z)};
+  const vec3<T> u{sign_at_infinity(a.x), sign_at_infinity(a.y), sign_at_infinity(a.z)};
   const T n = math::sqrt(squared_norm(u));
   return {u.x / n, u.y / n, u.z / n};
 }
-// s / |s| for s = a 2^k, scaled where |a| would overflow or be subnormal (see normalizing_exponent).
-template<class T> constexpr vec3<T> unchecked_normalize(const vec3<T>& a) {
+// The uncommon inputs: s / |s| for s = a 2^k, scaled where |a| would overflow or be subnormal
+// (see normalizing_exponent); inf and NaN apart.
+template<class T> constexpr vec3<T> normalize_uncommon(const vec3<T>& a) {
   const T m = largest_magnitude(a.x, a.y, a.z);
-  if (!math::detail::is_finite(m)) [[unlikely]] return normalize_non_finite(a);
+  if (!math::detail::is_finite(m)) return normalize_non_finite(a);
   const int k = normalizing_exponent(m);
   const vec3<T> s{scaled_by(a.x, k), scaled_by(a.y, k), scaled_by(a.z, k)};
   const T n = norm(s);
   return {s.x / n, s.y / n, s.z / n};
+}
+// a / |a|: the plain formula where plain_norm applies (the same bits), the rest apart.
+template<class T> constexpr vec3<T> unchecked_normalize(const vec3<T>& a) {
+  const T n = plain_norm(a.x, a.y, a.z, T(0));
+  if (n > T(0)) [[likely]] return {a.x / n, a.y / n, a.z / n};
+  return normalize_uncommon(a);
 }
 }  // namespace detail
 

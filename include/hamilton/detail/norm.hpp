@@ -18,23 +18,63 @@ template<class T> constexpr int unit_scale_shift(const T& m) {
   return e < 1 - fp::ieee<T>::bias ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : -e;
 }
 
-// |q| = √(a² + b² + c² + d²): the plain form where the largest component m is safely in range,
-// else with the components scaled by a power of two (exactly) so that the squares neither
-// overflow nor underflow. An infinite component gives +inf, else a NaN gives NaN, with no
-// arithmetic on either (constant evaluation refuses it).
-template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
+// The plain range of the norm and of the formulas built on it, with E = plain_exponent (459 in
+// double, 40 in float). Components below 2^E in magnitude have squares, sums of four squares
+// and products of two such sums far from overflow. A computed sum of up to four squares is
+// below 8m² (at most 4m², rounded up by less than a factor 2) for the largest component m, so
+// one of at least plain_floor = 2^(5 − 2E) has m above 2^(1 − E), far from underflow. There the
+// plain formulas are as accurate as the scaled ones, and m's exponent is in (−E, E), where
+// norm_of has always computed the plain sum: the same bits.
+template<class T> inline constexpr int plain_exponent = math::detail::ieee<T>::bias / 2 - math::detail::ieee<T>::mantissa_bits;
+template<class T> inline constexpr T plain_bound = math::detail::power_of_two<T>(plain_exponent<T>);
+template<class T> inline constexpr T plain_floor = math::detail::power_of_two<T>(5 - 2 * plain_exponent<T>);
+
+// Every component is below plain_bound in magnitude, so also finite and not NaN: comparisons
+// only, which constant evaluation allows on a NaN (it refuses arithmetic on one).
+template<class T, class... U> constexpr bool below_plain_bound(const T& a, const U&... rest) {
+  return ((-plain_bound<T> < a && a < plain_bound<T>) && ... && (-plain_bound<T> < T(rest) && T(rest) < plain_bound<T>));
+}
+
+// The common case of the norm, one test and no scaling: √(a² + b² + c² + d²) where every
+// component is below plain_bound and the sum of squares is at least plain_floor (exactly 1,
+// with no square root, where the sum is 1); 0 otherwise (zero, tiny, huge, inf or NaN), where
+// the caller takes its uncommon path.
+template<class T> constexpr T plain_norm(const T& a, const T& b, const T& c, const T& d) {
+  if (!below_plain_bound(a, b, c, d)) return T(0);
+  const T s = a * a + b * b + c * c + d * d;
+  if (s == T(1)) return s;  // √1 = 1: the same bits, about 60 Clang steps fewer
+  return s < plain_floor<T> ? T(0) : math::sqrt(s);
+}
+
+// The uncommon cases of the norm: an infinite component gives +inf, else a NaN gives NaN, with
+// no arithmetic on either (constant evaluation refuses it); zero gives 0; else the components
+// are scaled by a power of two (exactly) so that the squares neither overflow nor underflow,
+// unless the largest one is in the plain range after all.
+template<class T> constexpr T norm_of_uncommon(const T& a, const T& b, const T& c, const T& d) {
   namespace fp = math::detail;
   if (fp::is_inf(a) || fp::is_inf(b) || fp::is_inf(c) || fp::is_inf(d)) return std::numeric_limits<T>::infinity();
   if (fp::is_nan(a) || fp::is_nan(b) || fp::is_nan(c) || fp::is_nan(d)) return std::numeric_limits<T>::quiet_NaN();
   const T m = largest_magnitude(a, b, c, d);
-  constexpr int limit = fp::ieee<T>::bias / 2 - fp::ieee<T>::mantissa_bits;  // 2^±limit squared is far from the edges
   if (m == T(0)) return T(0);
   const int e = fp::exponent_field(m) - fp::ieee<T>::bias;
-  if (e > -limit && e < limit) return math::sqrt(a * a + b * b + c * c + d * d);
+  if (e > -plain_exponent<T> && e < plain_exponent<T>) return math::sqrt(a * a + b * b + c * c + d * d);
   const int shift = unit_scale_shift(m);
   const T sa = fp::scale_by_power_of_two(a, shift), sb = fp::scale_by_power_of_two(b, shift),
           sc = fp::scale_by_power_of_two(c, shift), sd = fp::scale_by_power_of_two(d, shift);
   return fp::scale_by_power_of_two(math::sqrt(sa * sa + sb * sb + sc * sc + sd * sd), -shift);
+}
+
+// |q| = √(a² + b² + c² + d²), without overflow or underflow: plain_norm where it applies, else
+// the uncommon cases (+inf for an infinite component, else NaN for a NaN).
+template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
+  const T n = plain_norm(a, b, c, d);
+  return n > T(0) ? n : norm_of_uncommon(a, b, c, d);
+}
+
+// ±1 for ±inf, ±0 (the sign of c) for anything else: a component of the direction of an
+// infinite value, as C's Annex G reads it (from_axis_angle, angular_distance).
+template<class T> constexpr T sign_at_infinity(const T& c) {
+  return math::detail::copy_sign(math::detail::is_inf(c) ? T(1) : T(0), c);
 }
 
 // The power of two 2^k that brings components of largest magnitude m where their norm is
