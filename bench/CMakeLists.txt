@@ -54,10 +54,19 @@ if(NOT missing_speed)
   target_compile_options(hamilton_speed PRIVATE ${hamilton_bench_default_optimization})
 endif()
 
-# What a precondition check costs: the same loops in IGNORE and ENFORCE mode and unchecked.
+# What a precondition check costs: the same loops in IGNORE and ENFORCE mode and unchecked, each
+# mode a shared library of its own with hidden symbols, so that no inline function of one mode
+# stands in for another's.
 if(NOT missing_speed)
-  add_executable(hamilton_contract_speed contracts/main.cpp contracts/loops_ignore.cpp contracts/loops_enforce.cpp
-                                         contracts/loops_unchecked.cpp)
-  target_link_libraries(hamilton_contract_speed PRIVATE hamilton::hamilton hamilton_project_options benchmark::benchmark)
+  foreach(mode ignore enforce unchecked)
+    add_library(hamilton_contract_loops_${mode} SHARED contracts/loops_${mode}.cpp)
+    target_link_libraries(hamilton_contract_loops_${mode} PRIVATE hamilton::hamilton hamilton_project_options)
+    target_compile_options(hamilton_contract_loops_${mode} PRIVATE ${hamilton_bench_default_optimization})
+    set_target_properties(hamilton_contract_loops_${mode} PROPERTIES CXX_VISIBILITY_PRESET hidden
+                          VISIBILITY_INLINES_HIDDEN ON)
+  endforeach()
+  add_executable(hamilton_contract_speed contracts/main.cpp)
+  target_link_libraries(hamilton_contract_speed PRIVATE hamilton::hamilton hamilton_project_options benchmark::benchmark
+                        hamilton_contract_loops_ignore hamilton_contract_loops_enforce hamilton_contract_loops_unchecked)
   target_compile_options(hamilton_contract_speed PRIVATE ${hamilton_bench_default_optimization})
 endif()

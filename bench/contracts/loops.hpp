@@ -1,7 +1,9 @@
 // bench/contracts/loops.hpp: the measured loops of hamilton_contract_speed, compiled once in each
 // contract mode (loops_ignore.cpp, loops_enforce.cpp) and once with no check at all
 // (loops_unchecked.cpp calls the detail::unchecked_* forms the public functions are built on).
-// LOOP_SUFFIX names the functions of one translation unit.
+// LOOP_SUFFIX names the functions of one translation unit. Each translation unit is its own
+// shared library with hidden symbols (bench/CMakeLists.txt): the modes give hamilton's inline
+// functions different bodies, which one program may not mix (the linker would keep one).
 #pragma once
 
 #include <cstddef>
@@ -20,12 +22,13 @@ struct data {
   q_t* r;
   std::size_t n;
 };
-#define BENCH_CONTRACTS_DECLARE(suffix)    \
-  void rotate_##suffix(const data& d);     \
-  void to_matrix_##suffix(const data& d);  \
-  void normalize_##suffix(const data& d);  \
-  void inverse_##suffix(const data& d);    \
-  void divide_##suffix(const data& d);
+#define BENCH_CONTRACTS_API __attribute__((visibility("default")))
+#define BENCH_CONTRACTS_DECLARE(suffix)                        \
+  BENCH_CONTRACTS_API void rotate_##suffix(const data& d);     \
+  BENCH_CONTRACTS_API void to_matrix_##suffix(const data& d);  \
+  BENCH_CONTRACTS_API void normalize_##suffix(const data& d);  \
+  BENCH_CONTRACTS_API void inverse_##suffix(const data& d);    \
+  BENCH_CONTRACTS_API void divide_##suffix(const data& d);
 BENCH_CONTRACTS_DECLARE(ignore)
 BENCH_CONTRACTS_DECLARE(enforce)
 BENCH_CONTRACTS_DECLARE(unchecked)
