@@ -43,10 +43,11 @@ template<ring_scalar T> constexpr complex<T> operator-(const complex<T>& a) { re
 template<ring_scalar T> constexpr complex<T> operator+(const complex<T>& a, const complex<T>& b) { return {T(a.re + b.re), T(a.im + b.im)}; }
 template<ring_scalar T> constexpr complex<T> operator-(const complex<T>& a, const complex<T>& b) { return {T(a.re - b.re), T(a.im - b.im)}; }
 /** (a + bi)(c + di) = (ac − bd) + (ad + bc)i. */
-//  In floating point as ac + (−b)d, the same bits, so that no vector lane mixes + and − (which
-//  g++ 12 fuses into vfmaddsub even under -ffp-contract=off; see quaternion's operator*).
+//  Where g++ targets FMA, in floating point as ac + (−b)d, the same bits, so that no vector lane
+//  mixes + and − (which g++ 12 fuses into vfmaddsub even under -ffp-contract=off; see
+//  quaternion's operator*).
 template<ring_scalar T> constexpr complex<T> operator*(const complex<T>& a, const complex<T>& b) {
-  if constexpr (std::is_floating_point_v<T>) {
+  if constexpr (std::is_floating_point_v<T> && detail::gcc_fuses_mixed_lanes) {
     const T nim = -a.im;
     return {a.re * b.re + nim * b.im, a.re * b.im + a.im * b.re};
   } else {

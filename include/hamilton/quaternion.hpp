@@ -63,11 +63,12 @@ template<ring_scalar T> constexpr quaternion<T> operator-(const quaternion<T>& p
 }
 /** The Hamilton product, which does not commute: `i * j == k`, `j * i == -k`.
  *  (p.w + p.v)(q.w + q.v) = p.w q.w − p.v·q.v + p.w q.v + q.w p.v + p.v × q.v. */
-//  In floating point the subtracted terms' factors are negated first (a − b c is a + (−b) c,
-//  the same bits): lanes that mix + and − let g++ 12's vectorizer fuse them into vfmaddsub even
-//  under -ffp-contract=off, which would change the bits. (Integers keep the plain form: −INT_MIN.)
+//  Where g++ targets FMA (x86 -mfma, -march=native), the subtracted terms' factors are negated
+//  first in floating point (a − b c is a + (−b) c, the same bits): lanes that mix + and − let
+//  g++ 12's vectorizer fuse them into vfmaddsub even under -ffp-contract=off, which would change
+//  the bits. Elsewhere the plain form, which is faster there. (Integers: always plain, −INT_MIN.)
 template<ring_scalar T> constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
-  if constexpr (std::is_floating_point_v<T>) {
+  if constexpr (std::is_floating_point_v<T> && detail::gcc_fuses_mixed_lanes) {
     const T nx = -p.x, ny = -p.y, nz = -p.z;
     return {p.w * q.w + nx * q.x + ny * q.y + nz * q.z,
             p.w * q.x + p.x * q.w + p.y * q.z + nz * q.y,
@@ -190,7 +191,13 @@ template<class T> constexpr quaternion<T> unchecked_inverse(const quaternion<T>&
     const T n = squared_norm(q);
     return {T(q.w / n), T(-q.x / n), T(-q.y / n), T(-q.z / n)};
   } else {
-    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) [[unlikely]] return inverse_of_non_finite(q);
+    // The common case, one test: q in the plain range (detail/norm.hpp), where scaling changes
+    // nothing but the exponents
+    if (below_plain_bound(q.w, q.x, q.y, q.z)) [[likely]] {
+      const T n = squared_norm(q);
+      if (n >= plain_floor<T>) return {q.w / n, -q.x / n, -q.y / n, -q.z / n};
+    }
+    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return inverse_of_non_finite(q);
     const int k = unit_exponent(q);
     const quaternion<T> s = scaled(q, k);
     const T n = squared_norm(s);
@@ -209,7 +216,16 @@ template<class T> constexpr quaternion<T> unchecked_divide(const quaternion<T>& 
     const quaternion<T> r = p * conjugate(q);
     return {T(r.w / n), T(r.x / n), T(r.y / n), T(r.z / n)};
   } else {
-    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) [[unlikely]] return p * inverse_of_non_finite(q);
+    // The common case, one test: p and q in the plain range, where the products and |q|² neither
+    // overflow nor lose precision to underflow (a subnormal product is 2^-900 below |p||q|)
+    if (below_plain_bound(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z)) [[likely]] {
+      const T n = squared_norm(q);
+      if (n >= plain_floor<T> && squared_norm(p) >= plain_floor<T>) {
+        const quaternion<T> r = p * conjugate(q);
+        return {r.w / n, r.x / n, r.y / n, r.z / n};
+      }
+    }
+    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return p * inverse_of_non_finite(q);
     const int k = unit_exponent(q), j = unit_exponent(p);
     const quaternion<T> s = scaled(q, k);
     const T n = squared_norm(s);

@@ -18,6 +18,14 @@ namespace detail {
 template<class T> constexpr T absolute(const T& a) { return a < T(0) ? T(-a) : a; }
 template<class T> constexpr T larger(const T& a, const T& b) { return a < b ? b : a; }
 
+// g++ (not Clang) generating code for FMA hardware on x86, where its vectorizer fuses lanes
+// that mix + and − into vfmaddsub even under -ffp-contract=off (a GCC 12 bug).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__FMA__)
+inline constexpr bool gcc_fuses_mixed_lanes = true;
+#else
+inline constexpr bool gcc_fuses_mixed_lanes = false;
+#endif
+
 /** float and double: the types whose bits the IEEE helpers of math/detail/fp.hpp know. */
 template<class T> inline constexpr bool is_ieee_scalar = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
