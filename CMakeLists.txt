@@ -74,6 +74,22 @@ function(hamilton_skip_or_fail option what)
   message(STATUS "hamilton: ${what} skipped (missing: ${missing}; scripts/test installs them)")
 endfunction()
 
+# hamilton_find_mpfr(<list>): finds MPFR and GMP (no CMake package: by hand), the oracle of the
+# rotation tests and of the accuracy report, and appends to <list> the names of what is missing.
+function(hamilton_find_mpfr list)
+  find_library(HAMILTON_MPFR_LIBRARY mpfr)
+  find_library(HAMILTON_GMP_LIBRARY gmp)
+  find_path(HAMILTON_MPFR_INCLUDE mpfr.h)
+  set(names ${${list}})
+  if(NOT HAMILTON_MPFR_LIBRARY OR NOT HAMILTON_MPFR_INCLUDE)
+    list(APPEND names MPFR)
+  endif()
+  if(NOT HAMILTON_GMP_LIBRARY)
+    list(APPEND names GMP)
+  endif()
+  set(${list} ${names} PARENT_SCOPE)
+endfunction()
+
 if(HAMILTON_BUILD_TESTS OR HAMILTON_BUILD_PROOFS OR HAMILTON_BUILD_BENCH)
   enable_testing()
 endif()

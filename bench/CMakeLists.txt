@@ -5,17 +5,9 @@
 # hamilton_accuracy needs MPFR, GMP and threads, hamilton_speed Google Benchmark: each is built
 # when its packages are found (see hamilton_skip_or_fail in the top CMakeLists.txt).
 find_package(benchmark QUIET)
-find_library(HAMILTON_MPFR_LIBRARY mpfr)
-find_library(HAMILTON_GMP_LIBRARY gmp)
-find_path(HAMILTON_MPFR_INCLUDE mpfr.h)
 find_package(Threads QUIET)
 set(missing_accuracy "")
-if(NOT HAMILTON_MPFR_LIBRARY OR NOT HAMILTON_MPFR_INCLUDE)
-  list(APPEND missing_accuracy MPFR)
-endif()
-if(NOT HAMILTON_GMP_LIBRARY)
-  list(APPEND missing_accuracy GMP)
-endif()
+hamilton_find_mpfr(missing_accuracy)
 if(NOT Threads_FOUND)
   list(APPEND missing_accuracy Threads)
 endif()

@@ -27,7 +27,7 @@ static_assert(dot(p, q) == real(p * conjugate(q)), "the inner product is Re(p q�
 constexpr cr r{rational(1, 2), rational(-3, 4)};
 static_assert(r * inverse(r) == 1 && (cr{2, 1} / r) * r == cr{2, 1}, "z z⁻¹ = 1 and (w / z) z = w over the rationals");
 static_assert(*try_inverse(r) == inverse(r) && !try_inverse(cr::zero()).has_value(), "try_inverse: nullopt at zero");
-static_assert(complex<double>{1, 1} / complex<double>{0, 2} == complex<double>{0.5, -0.5}, "Smith's division, exactly here");
+static_assert(complex<double>{1, 1} / complex<double>{0, 2} == complex<double>{0.5, -0.5}, "division by the conjugate, exactly here");
 static_assert(complex<double>{0x1p1000, 0x1p1000} / complex<double>{0x1p1000, 0x1p1000} == 1.0, "without overflow in |b|²");
 
 template<class T> concept has_inverse = requires(complex<T> z) { inverse(z); z / z; };
