@@ -64,7 +64,9 @@ static_assert([] {
 static_assert(*try_from_axis_angle(vd{1, 2, 3}, 0.7) == from_axis_angle(vd{1, 2, 3}, 0.7) &&
                   *try_from_axis_angle(vd{0x1p-1074, 0, 0}, 0.7) == from_axis_angle(vd{1, 0, 0}, 0.7),
               "try_from_axis_angle is from_axis_angle elsewhere, bit for bit");
-static_assert(normalize(qd{0, 3, 0, 4}) == qd{0, 0.6, 0, 0.8} && !try_normalize(qd{}).has_value(), "normalize, try_normalize");
+static_assert(normalize(qd{0, 3, 0, 4}) == qd{0, 3 * 0.2, 0, 4 * 0.2} && within_ulps(normalize(qd{0, 3, 0, 4}).x, 0.6, 1) &&
+                  normalize(qd{0, 0, -2, 0}) == qd{0, 0, -1, 0} && !try_normalize(qd{}).has_value(),
+              "normalize is q (1/|q|), within an ulp of (0, 0.6, 0, 0.8) here; try_normalize");
 static_assert(within_ulps(normalize(qd{0x1p1000, 0, 0x1p1000, 0}).y, std::numbers::sqrt2 / 2, 1), "normalize a huge quaternion");
 
 // Samples: rotations about assorted axes by assorted angles

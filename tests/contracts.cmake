@@ -52,8 +52,14 @@ foreach(mode IN LISTS hamilton_contract_modes)
 endforeach()
 
 # In IGNORE mode a check costs nothing: the checked functions compile to the unchecked code.
+# (g++ would fold two identical functions into one, -fipa-icf, leaving nothing to compare.)
+set(hamilton_same_code_flags "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(hamilton_same_code_flags -fno-ipa-icf)
+endif()
 add_test(NAME contracts.ignore_costs_nothing
          COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/include
+                 "-DFLAGS=${hamilton_same_code_flags}"
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/contracts/ignore_costs_nothing.cpp
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/ignore_costs_nothing.s
                  -DNAMES=rotate,rotate_all,to_matrix,normalize,inverse,divide

@@ -38,46 +38,44 @@ template<class T> constexpr bool is_direction(const vec3<T>& a) {
 }
 
 // The uncommon inputs, out of the common path: huge, tiny or subnormal axes, scaled by a power
-// of two first (see normalizing_exponent) so that |axis| is finite and of full precision; a NaN
+// of two first (see unit_scale_shift) so that |axis| is finite and of full precision; a NaN
 // or infinite angle, whose sine and cosine are NaN: four NaNs, with no arithmetic on them
 // (constant evaluation refuses it); and, if a precondition handler returns, a zero or NaN axis
 // gives u = NaN (as axis/|axis| would: 0/0), an infinite one the direction of its infinite
 // components (C's Annex G reads an infinite value as a direction: ±1 where a component is ±inf,
 // 0 elsewhere, normalized).
-template<class T> constexpr quaternion<T> from_uncommon_axis_angle(const vec3<T>& axis, const T& angle) {
+template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> from_uncommon_axis_angle(const vec3<T>& axis, const T& angle) {
   namespace fp = math::detail;
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
   const bool direction = is_direction(axis);
   HAMILTON_EXPECTS(direction, "from_axis_angle: the axis is zero, infinite or NaN");
   if (!fp::is_finite(angle)) return {nan, nan, nan, nan};
-  vec3<T> u{};
-  if (direction) [[likely]] {
-    const int k = normalizing_exponent(largest_magnitude(axis.x, axis.y, axis.z));
-    const vec3<T> a{scaled_by(axis.x, k), scaled_by(axis.y, k), scaled_by(axis.z, k)};
-    const T n = norm(a);
-    u = {a.x / n, a.y / n, a.z / n};
-  } else if (fp::is_nan(axis.x) || fp::is_nan(axis.y) || fp::is_nan(axis.z) ||
-             (axis.x == T(0) && axis.y == T(0) && axis.z == T(0))) {
-    u = {nan, nan, nan};
-  } else {
-    const vec3<T> d{sign_at_infinity(axis.x), sign_at_infinity(axis.y), sign_at_infinity(axis.z)};
-    const T n = math::sqrt(squared_norm(d));
-    u = {d.x / n, d.y / n, d.z / n};
-  }
   const math::sincos_result<T> half = math::sincos(angle / T(2));
-  if (fp::is_nan(u.x)) return {half.cos, nan, nan, nan};
-  return {half.cos, u.x * half.sin, u.y * half.sin, u.z * half.sin};
+  if (direction) [[likely]] {
+    // The common path's formula on the axis scaled (exactly) so that its largest component is in
+    // [1, 2): the bits of the same direction at ordinary size
+    const int k = unit_scale_shift(largest_magnitude(axis.x, axis.y, axis.z));
+    const vec3<T> a{scaled_by(axis.x, k), scaled_by(axis.y, k), scaled_by(axis.z, k)};
+    const T f = half.sin / norm(a);
+    return {half.cos, a.x * f, a.y * f, a.z * f};
+  }
+  if (fp::is_nan(axis.x) || fp::is_nan(axis.y) || fp::is_nan(axis.z) || (axis.x == T(0) && axis.y == T(0) && axis.z == T(0)))
+    return {half.cos, nan, nan, nan};
+  const vec3<T> d{sign_at_infinity(axis.x), sign_at_infinity(axis.y), sign_at_infinity(axis.z)};
+  const T n = math::sqrt(squared_norm(d));
+  return {half.cos, d.x / n * half.sin, d.y / n * half.sin, d.z / n * half.sin};
 }
 
 // cos(θ/2) + u sin(θ/2), u = axis/|axis|. The common inputs (a finite angle, an axis in the plain
-// range) take one test and the plain |axis| (plain_norm: exactly 1, with no square root, for a
-// unit axis, and a/1 is a: the same bits as the division); the others from_uncommon_axis_angle,
-// which also checks the precondition: a common axis meets it.
-template<class T> constexpr quaternion<T> axis_angle_quaternion(const vec3<T>& axis, const T& angle) {
-  const T n = plain_norm(axis.x, axis.y, axis.z, T(0));
+// range) take one test and the plain |axis| (plain_norm), and u sin(θ/2) as axis (sin(θ/2)/|axis|):
+// one division, not three; a unit axis (|axis|² = 1 exactly) comes through exactly. The others
+// from_uncommon_axis_angle, which also checks the precondition: a common axis meets it.
+template<class T> HAMILTON_INLINE constexpr quaternion<T> axis_angle_quaternion(const vec3<T>& axis, const T& angle) {
+  const T n = plain_norm(axis.x, axis.y, axis.z);
   if (n > T(0) && -largest_finite<T> <= angle && angle <= largest_finite<T>) [[likely]] {
     const math::sincos_result<T> half = math::sincos(angle / T(2));
-    return {half.cos, axis.x / n * half.sin, axis.y / n * half.sin, axis.z / n * half.sin};
+    const T f = half.sin / n;
+    return {half.cos, axis.x * f, axis.y * f, axis.z * f};
   }
   return from_uncommon_axis_angle(axis, angle);
 }
@@ -105,9 +103,22 @@ constexpr std::optional<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, 
   return detail::axis_angle_quaternion(axis, angle);
 }
 
+/** cos(θ/2) + axis sin(θ/2) for a unit axis, taken as it is (Eigen's and GLM's contract: no
+ *  normalization, so a few multiplications fewer than from_axis_angle). Precondition: |axis|² = 1
+ *  within rotate's tolerance (2⁻²⁶ in double, 2⁻¹² in float); if a handler returns, the same
+ *  formula, whose result is then not unit. A NaN or infinite angle gives NaN components (at run
+ *  time; constant evaluation refuses it). */
+template<real_field_scalar T>
+HAMILTON_INLINE constexpr quaternion<T> from_unit_axis_angle(const vec3<T>& axis, const std::type_identity_t<T>& angle) {
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(axis)), "from_unit_axis_angle: the axis is not unit",
+                         "|axis|^2", squared_norm(axis));
+  const math::sincos_result<T> half = math::sincos(angle / T(2));
+  return {half.cos, axis.x * half.sin, axis.y * half.sin, axis.z * half.sin};
+}
+
 /** The axis and angle of a unit quaternion: angle = 2 atan2(|v|, w) in [0, 2π], axis = v/|v|
  *  (x when the rotation is the identity). `to_axis_angle(from_axis_angle(u, θ))` gives u and θ
- *  back for θ in [0, 2π). Precondition: q is unit (as for `rotate`; an infinite component
+ *  back for θ in [0, 2π) (the axis as v (1/|v|), within 2 ulps). Precondition: q is unit (as for `rotate`; an infinite component
  *  violates it). Special values: signed zeros follow atan2 (w = −1 with a zero vector part is
  *  the angle 2π, axis x); a NaN component passes the check and gives a NaN angle (with the axis
  *  x if the NaN is in the vector part). */
@@ -118,7 +129,8 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
   const T s = norm(v);
   const T angle = T(2) * math::atan2(s, q.w);
   if (!(s > T(0))) return {{T(1), T(0), T(0)}, angle};
-  return {{v.x / s, v.y / s, v.z / s}, angle};
+  const T f = T(1) / s;
+  return {{v.x * f, v.y * f, v.z * f}, angle};
 }
 
 namespace detail {

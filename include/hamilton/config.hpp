@@ -18,6 +18,19 @@
 #define HAMILTON_VERSION_MINOR 1
 #define HAMILTON_VERSION_PATCH 0
 
+/** Put on the small operations (a product, a rotation, the common path of a division or a
+ *  normalization), whose calls would cost more than their bodies: they inline where they are
+ *  used, also where g++'s -O2 growth limits for a large translation unit would leave them as
+ *  calls. Their rare cases are out of line and cold. Define it as empty before the first
+ *  include to let the compiler choose. */
+#ifndef HAMILTON_INLINE
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_INLINE [[gnu::always_inline]]
+#else
+#define HAMILTON_INLINE
+#endif
+#endif
+
 // What a violated precondition does at run time, after C++26's contract semantics. In a
 // constant evaluation a violation is always a compile error, in every mode.
 //   HAMILTON_CONTRACT_ENFORCE        call the handler; if it returns, abort (hosted) or trap

@@ -7,7 +7,10 @@
 #include "concepts.hpp"
 #include "detail/scalar.hpp"
 #include "detail/sinc.hpp"
+#include "detail/norm.hpp"
 #include "math/inverse_trig.hpp"
+#include "math/sqrt.hpp"
+#include "math/trig.hpp"
 #include "quaternion.hpp"
 
 namespace hamilton {
@@ -26,16 +29,34 @@ constexpr quaternion<T> nlerp(const quaternion<T>& p, const quaternion<T>& q, co
   return normalize(lerp(p, dot(p, q) < T(0) ? -q : q, t));
 }
 
+namespace detail {
+// The uncommon inputs of slerp, out of line: p and r = ±q nearly equal (Ω below about 2⁻⁷) and
+// inputs far from unit (a handler returned). The coefficients as ratios of sin(x)/x, which have
+// no 0/0 at Ω = 0 and lose nothing to cancellation, with overflow-safe norms.
+template<class T>
+[[gnu::cold, gnu::noinline]] constexpr quaternion<T> slerp_uncommon(const quaternion<T>& p, const quaternion<T>& r, const T& t) {
+  const T omega = T(2) * math::atan2(norm(p - r), norm(p + r));
+  const T s = T(1) - t;
+  const T sinc_omega = sinc(omega);
+  return p * T(s * sinc(s * omega) / sinc_omega) + r * T(t * sinc(t * omega) / sinc_omega);
+}
+// |p − r|² from which slerp takes its common path: 2⁻¹⁶, so that Ω ≥ 2⁻⁷ there and sin Ω ≥ 2⁻⁸
+template<class T> inline constexpr T slerp_common_floor = T(1) / T(65536);
+}  // namespace detail
+
 /** Spherical linear interpolation from unit p (t = 0) to unit q (t = 1) along the shorter arc,
  *  at constant angular speed: (sin((1−t)Ω) p + sin(tΩ) q') / sin Ω, with q' = ±q and Ω the angle
  *  between p and q'. Ω is taken as 2 atan2(|p − q'|, |p + q'|), which is accurate for nearly
- *  equal quaternions and never feeds acos a dot product rounded past 1; the coefficients are
- *  ratios of sin(x)/x, so nearly equal quaternions give no 0/0.
+ *  equal quaternions and never feeds acos a dot product rounded past 1.
+ *  Computed with one sincos: with a = |p − q'|, b = |p + q'| (so sin(Ω/2) : cos(Ω/2) = a : b),
+ *  sin Ω = 2ab/(a² + b²) and cos Ω = (b² − a²)/(a² + b²) exactly, so the coefficients are
+ *  sin(tΩ)/sin Ω and sin((1−t)Ω)/sin Ω = cos(tΩ) − cos Ω sin(tΩ)/sin Ω; for nearly equal
+ *  quaternions (Ω below 2⁻⁷), ratios of sin(x)/x, so that nothing cancels and there is no 0/0.
  *  Endpoints: exactly p at t = 0, and exactly q' at t = 1, where q' is q or −q, whichever is
  *  nearer p (q' = q when dot(p, q) ≥ 0; −q and q are the same rotation). A t outside [0, 1]
  *  extrapolates along the same great circle (t = 2 turns past q' by Ω again; t = −1 turns back
  *  from p by Ω). Precondition: p and q are unit, as for `rotate` (if a handler returns: the same
- *  formula). NaN in p, q or t gives NaN components. */
+ *  formula, with overflow-safe norms). NaN in p, q or t gives NaN components. */
 template<real_field_scalar T>
 constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
   // One report a call: q is checked where p passed.
@@ -46,10 +67,19 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
   const quaternion<T> r = dot(p, q) < T(0) ? -q : q;
   if (t == T(0)) return p;
   if (t == T(1)) return r;
-  const T omega = T(2) * math::atan2(norm(p - r), norm(p + r));
-  const T s = T(1) - t;
-  const T sinc_omega = detail::sinc(omega);
-  return p * T(s * detail::sinc(s * omega) / sinc_omega) + r * T(t * detail::sinc(t * omega) / sinc_omega);
+  // The common case, one test: |p − r|² at least slerp_common_floor and |p + r|² in the plain
+  // range (detail/norm.hpp), so that neither overflows and Ω is far from 0
+  const quaternion<T> d = p - r, e = p + r;
+  const T a2 = detail::plain_sum_of_squares(d.w, d.x, d.y, d.z), b2 = detail::plain_sum_of_squares(e.w, e.x, e.y, e.z);
+  if (detail::slerp_common_floor<T> <= a2 && a2 < detail::plain_ceiling<T> && detail::is_plain_sum(b2)) [[likely]] {
+    const T a = math::sqrt(a2), b = math::sqrt(b2), h2 = a2 + b2;
+    const T omega = T(2) * math::atan2(a, b);
+    const T sin_omega = T(T(2) * a) * b / h2, cos_omega = (b2 - a2) / h2;
+    const math::sincos_result<T> turn = math::sincos(t * omega);
+    const T cr = turn.sin / sin_omega;
+    return p * T(turn.cos - cos_omega * cr) + r * cr;
+  }
+  return detail::slerp_uncommon(p, r, t);
 }
 
 }  // namespace hamilton

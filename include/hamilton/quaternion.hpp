@@ -12,6 +12,7 @@
 #include "concepts.hpp"
 #include "detail/scalar.hpp"
 #include "detail/norm.hpp"
+#include "detail/simd.hpp"
 #include "vector.hpp"
 
 namespace hamilton {
@@ -35,56 +36,63 @@ template<class T> quaternion(T, T, T, T) -> quaternion<T>;
 
 // Parts
 /** The real (scalar) part w. */
-template<ring_scalar T> constexpr T real(const quaternion<T>& q) { return q.w; }
+template<ring_scalar T> HAMILTON_INLINE constexpr T real(const quaternion<T>& q) { return q.w; }
 /** The vector (imaginary) part (x, y, z). */
-template<ring_scalar T> constexpr vec3<T> vec(const quaternion<T>& q) { return {q.x, q.y, q.z}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> vec(const quaternion<T>& q) { return {q.x, q.y, q.z}; }
 /** The quaternion w + v. */
-template<ring_scalar T> constexpr quaternion<T> make_quaternion(const T& w, const vec3<T>& v) { return {w, v.x, v.y, v.z}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> make_quaternion(const T& w, const vec3<T>& v) { return {w, v.x, v.y, v.z}; }
 /** The pure quaternion 0 + v, as which a vector is rotated. */
-template<ring_scalar T> constexpr quaternion<T> pure(const vec3<T>& v) { return {T(0), v.x, v.y, v.z}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> pure(const vec3<T>& v) { return {T(0), v.x, v.y, v.z}; }
 
 // Comparison, also with a real scalar s, which is s + 0i + 0j + 0k.
-template<ring_scalar T> constexpr bool operator==(const quaternion<T>& p, const quaternion<T>& q) {
+template<ring_scalar T> HAMILTON_INLINE constexpr bool operator==(const quaternion<T>& p, const quaternion<T>& q) {
   return bool(p.w == q.w) && bool(p.x == q.x) && bool(p.y == q.y) && bool(p.z == q.z);
 }
-template<ring_scalar T, detail::scalar_operand<T> U> constexpr bool operator==(const quaternion<T>& q, const U& s) {
+template<ring_scalar T, detail::scalar_operand<T> U> HAMILTON_INLINE constexpr bool operator==(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
   return bool(C(q.w) == C(s)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
 
 // Ring operations
-template<ring_scalar T> constexpr quaternion<T> operator+(const quaternion<T>& q) { return q; }
-template<ring_scalar T> constexpr quaternion<T> operator-(const quaternion<T>& q) { return {T(-q.w), T(-q.x), T(-q.y), T(-q.z)}; }
-template<ring_scalar T> constexpr quaternion<T> operator+(const quaternion<T>& p, const quaternion<T>& q) {
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator+(const quaternion<T>& q) { return q; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator-(const quaternion<T>& q) { return {T(-q.w), T(-q.x), T(-q.y), T(-q.z)}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator+(const quaternion<T>& p, const quaternion<T>& q) {
   return {T(p.w + q.w), T(p.x + q.x), T(p.y + q.y), T(p.z + q.z)};
 }
-template<ring_scalar T> constexpr quaternion<T> operator-(const quaternion<T>& p, const quaternion<T>& q) {
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator-(const quaternion<T>& p, const quaternion<T>& q) {
   return {T(p.w - q.w), T(p.x - q.x), T(p.y - q.y), T(p.z - q.z)};
 }
 /** The Hamilton product, which does not commute: `i * j == k`, `j * i == -k`.
- *  (p.w + p.v)(q.w + q.v) = p.w q.w − p.v·q.v + p.w q.v + q.w p.v + p.v × q.v. */
-//  Where g++ targets FMA (x86 -mfma, -march=native), the subtracted terms' factors are negated
-//  first in floating point (a − b c is a + (−b) c, the same bits): lanes that mix + and − let
-//  g++ 12's vectorizer fuse them into vfmaddsub even under -ffp-contract=off, which would change
-//  the bits. Elsewhere the plain form, which is faster there. (Integers: always plain, −INT_MIN.)
-template<ring_scalar T> constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
+ *  (p.w + p.v)(q.w + q.v) = p.w q.w − p.v·q.v + p.w q.v + q.w p.v + p.v × q.v, each component
+ *  summed in pairs: w = (p.w q.w − p.y q.y) − (p.x q.x + p.z q.z), and so on. */
+//  The pairs keep the chain of dependent additions two deep, and give the vector form (run time,
+//  float and double on targets with vector units, detail/simd.hpp) its shape: the same bits in a
+//  third of the instructions. Where g++ targets FMA (x86 -mfma, -march=native) and the scalar
+//  form runs, the subtracted terms' factors are negated first (a − b c is a + (−b) c, the same
+//  bits): lanes that mix + and − let g++ 12's vectorizer fuse them into vfmaddsub even under
+//  -ffp-contract=off, which would change the bits. Elsewhere the plain form. (Integers: always
+//  plain, −INT_MIN.)
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
+  if constexpr (detail::simd_scalar<T>) {
+    if (!std::is_constant_evaluated()) return detail::simd_product(p, q);
+  }
   if constexpr (std::is_floating_point_v<T> && detail::gcc_fuses_mixed_lanes) {
     const T nx = -p.x, ny = -p.y, nz = -p.z;
-    return {p.w * q.w + nx * q.x + ny * q.y + nz * q.z,
-            p.w * q.x + p.x * q.w + p.y * q.z + nz * q.y,
-            p.w * q.y + nx * q.z + p.y * q.w + p.z * q.x,
-            p.w * q.z + p.x * q.y + ny * q.x + p.z * q.w};
+    return {(p.w * q.w + ny * q.y) + (nx * q.x + nz * q.z),
+            (p.w * q.x + p.y * q.z) + (p.x * q.w + nz * q.y),
+            (p.w * q.y + p.y * q.w) + (p.z * q.x + nx * q.z),
+            (p.w * q.z + ny * q.x) + (p.x * q.y + p.z * q.w)};
   } else {
-    return {T(p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z),
-            T(p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y),
-            T(p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x),
-            T(p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w)};
+    return {T(T(p.w * q.w - p.y * q.y) - T(p.x * q.x + p.z * q.z)),
+            T(T(p.w * q.x + p.y * q.z) + T(p.x * q.w - p.z * q.y)),
+            T(T(p.w * q.y + p.y * q.w) + T(p.z * q.x - p.x * q.z)),
+            T(T(p.w * q.z - p.y * q.x) + T(p.x * q.y + p.z * q.w))};
   }
 }
 
 namespace detail {
 /** q with each component converted to C: the widening step of mixed arithmetic. */
-template<class C, class T> constexpr quaternion<C> widen(const quaternion<T>& q) {
+template<class C, class T> HAMILTON_INLINE constexpr quaternion<C> widen(const quaternion<T>& q) {
   if constexpr (std::is_same_v<C, T>) return q;
   else return {C(q.w), C(q.x), C(q.y), C(q.z)};
 }
@@ -94,33 +102,33 @@ template<class C, class T> constexpr quaternion<C> widen(const quaternion<T>& q)
 // one: `0.5 + 1_i` is quaternion<double>{0.5, 1, 0, 0}; where that would narrow (a rational
 // quaternion times a double, int with unsigned) the expression does not compile.
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& q, const U& s) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
   return {C(C(q.w) + C(s)), C(q.x), C(q.y), C(q.z)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const U& s, const quaternion<T>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const U& s, const quaternion<T>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return {C(C(s) + C(q.w)), C(q.x), C(q.y), C(q.z)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& q, const U& s) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
   return {C(C(q.w) - C(s)), C(q.x), C(q.y), C(q.z)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const U& s, const quaternion<T>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const U& s, const quaternion<T>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return {C(C(s) - C(q.w)), C(-C(q.x)), C(-C(q.y)), C(-C(q.z))};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& q, const U& s) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
   const C c = C(s);
   return {C(C(q.w) * c), C(C(q.x) * c), C(C(q.y) * c), C(C(q.z) * c)};
 }
 template<ring_scalar T, detail::scalar_operand<T> U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const U& s, const quaternion<T>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const U& s, const quaternion<T>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   const C c = C(s);
   return {C(c * C(q.w)), C(c * C(q.x)), C(c * C(q.y)), C(c * C(q.z))};
@@ -129,7 +137,7 @@ constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const U& s, const q
  *  zero for exact scalars). */
 template<ring_scalar T, detail::scalar_operand<T> U>
   requires field_scalar<detail::mixed_scalar_t<T, U>>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& q, const U& s) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& q, const U& s) {
   using C = detail::mixed_scalar_t<T, U>;
   const C c = C(s);
   if (!HAMILTON_CHECK(!(c == C(0)), "operator/: the quaternion's divisor is zero")) {
@@ -139,16 +147,16 @@ constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>
 }
 
 /** q̄ = w − xi − yj − zk; `conjugate(p * q) == conjugate(q) * conjugate(p)`. */
-template<ring_scalar T> constexpr quaternion<T> conjugate(const quaternion<T>& q) { return {q.w, T(-q.x), T(-q.y), T(-q.z)}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> conjugate(const quaternion<T>& q) { return {q.w, T(-q.x), T(-q.y), T(-q.z)}; }
 /** The four-dimensional inner product p.w q.w + p.x q.x + p.y q.y + p.z q.z. */
-template<ring_scalar T> constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) {
+template<ring_scalar T> HAMILTON_INLINE constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) {
   return T(p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z);
 }
 /** |q|² = q q̄ = w² + x² + y² + z²; `squared_norm(p * q) == squared_norm(p) * squared_norm(q)`. */
-template<ring_scalar T> constexpr T squared_norm(const quaternion<T>& q) { return dot(q, q); }
+template<ring_scalar T> HAMILTON_INLINE constexpr T squared_norm(const quaternion<T>& q) { return dot(q, q); }
 
 namespace detail {
-template<class T> constexpr bool is_zero(const quaternion<T>& q) {
+template<class T> HAMILTON_INLINE constexpr bool is_zero(const quaternion<T>& q) {
   return bool(q.w == T(0)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
 // For float and double, the k that puts q's largest component in [1, 2) (0 when it is zero, inf
@@ -158,7 +166,7 @@ template<class T> constexpr int unit_exponent(const quaternion<T>& q) {
   const T m = largest_magnitude(q.w, q.x, q.y, q.z);
   return math::detail::is_finite(m) && m != T(0) ? unit_scale_shift(m) : 0;
 }
-template<class T> constexpr quaternion<T> scaled(const quaternion<T>& q, int k) {
+template<class T> HAMILTON_INLINE constexpr quaternion<T> scaled(const quaternion<T>& q, int k) {
   return {scaled_by(q.w, k), scaled_by(q.x, k), scaled_by(q.y, k), scaled_by(q.z, k)};
 }
 template<class T> constexpr bool has_nan(const quaternion<T>& q) {
@@ -186,22 +194,29 @@ template<class T> constexpr quaternion<T> inverse_of_non_finite(const quaternion
   if (has_nan(q)) return all_nan<T>();
   return {fp::copy_sign(T(0), q.w), fp::copy_sign(T(0), T(-q.x)), fp::copy_sign(T(0), T(-q.y)), fp::copy_sign(T(0), T(-q.z))};
 }
-template<class T> constexpr quaternion<T> unchecked_inverse(const quaternion<T>& q) {
+// The uncommon inputs of the inverse, out of line: huge, tiny, infinite or NaN components.
+template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> inverse_uncommon(const quaternion<T>& q) {
+  if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return inverse_of_non_finite(q);
+  const int k = unit_exponent(q);
+  const quaternion<T> s = scaled(q, k);
+  const T n = squared_norm(s);
+  return scaled(quaternion<T>{s.w / n, -s.x / n, -s.y / n, -s.z / n}, k);
+}
+template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_inverse(const quaternion<T>& q) {
   if constexpr (!is_ieee_scalar<T>) {
     const T n = squared_norm(q);
     return {T(q.w / n), T(-q.x / n), T(-q.y / n), T(-q.z / n)};
   } else {
-    // The common case, one test: q in the plain range (detail/norm.hpp), where scaling changes
-    // nothing but the exponents
-    if (below_plain_bound(q.w, q.x, q.y, q.z)) [[likely]] {
-      const T n = squared_norm(q);
-      if (n >= plain_floor<T>) return {q.w / n, -q.x / n, -q.y / n, -q.z / n};
+    // The common case, one test: |q|² in the plain range (detail/norm.hpp), where scaling would
+    // change nothing but the exponents
+    const T n = plain_sum_of_squares(q.w, q.x, q.y, q.z);
+    if (is_plain_sum(n)) [[likely]] {
+      if constexpr (simd_scalar<T>) {
+        if (!std::is_constant_evaluated()) return simd_conjugate_divided(q, n);
+      }
+      return {q.w / n, -q.x / n, -q.y / n, -q.z / n};
     }
-    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return inverse_of_non_finite(q);
-    const int k = unit_exponent(q);
-    const quaternion<T> s = scaled(q, k);
-    const T n = squared_norm(s);
-    return scaled(quaternion<T>{s.w / n, -s.x / n, -s.y / n, -s.z / n}, k);
+    return inverse_uncommon(q);
   }
 }
 // p q⁻¹ = p q̄ / |q|² for q != 0: the product with the conjugate first, then one division a
@@ -210,27 +225,34 @@ template<class T> constexpr quaternion<T> unchecked_inverse(const quaternion<T>&
 // [1, 2) (exactly), so that neither p q̄ nor |q|² overflows or underflows, and the quotient is
 // scaled back (rounded only if it is subnormal or overflows). An infinite q divides as its
 // inverse 0 multiplies; NaN gives NaN.
-template<class T> constexpr quaternion<T> unchecked_divide(const quaternion<T>& p, const quaternion<T>& q) {
+// The uncommon inputs of the division, out of line: p or q huge, tiny, infinite or NaN.
+template<class T>
+[[gnu::cold, gnu::noinline]] constexpr quaternion<T> divide_uncommon(const quaternion<T>& p, const quaternion<T>& q) {
+  if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return p * inverse_of_non_finite(q);
+  const int k = unit_exponent(q), j = unit_exponent(p);
+  const quaternion<T> s = scaled(q, k);
+  const T n = squared_norm(s);
+  const quaternion<T> r = scaled(p, j) * conjugate(s);
+  return scaled(quaternion<T>{r.w / n, r.x / n, r.y / n, r.z / n}, k - j);
+}
+template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_divide(const quaternion<T>& p, const quaternion<T>& q) {
   if constexpr (!is_ieee_scalar<T>) {
     const T n = squared_norm(q);
     const quaternion<T> r = p * conjugate(q);
     return {T(r.w / n), T(r.x / n), T(r.y / n), T(r.z / n)};
   } else {
-    // The common case, one test: p and q in the plain range, where the products and |q|² neither
-    // overflow nor lose precision to underflow (a subnormal product is 2^-900 below |p||q|)
-    if (below_plain_bound(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z)) [[likely]] {
-      const T n = squared_norm(q);
-      if (n >= plain_floor<T> && squared_norm(p) >= plain_floor<T>) {
-        const quaternion<T> r = p * conjugate(q);
-        return {r.w / n, r.x / n, r.y / n, r.z / n};
+    // The common case, one test each: |p|² and |q|² in the plain range, where the products and
+    // |q|² neither overflow nor lose precision to underflow (a subnormal product is 2^-900 below
+    // |p||q|)
+    const T n = plain_sum_of_squares(q.w, q.x, q.y, q.z);
+    if (is_plain_sum(n) && is_plain_sum(plain_sum_of_squares(p.w, p.x, p.y, p.z))) [[likely]] {
+      if constexpr (simd_scalar<T>) {
+        if (!std::is_constant_evaluated()) return simd_divide(p, q, n);
       }
+      const quaternion<T> r = p * conjugate(q);
+      return {r.w / n, r.x / n, r.y / n, r.z / n};
     }
-    if (!math::detail::is_finite(largest_magnitude(q.w, q.x, q.y, q.z))) return p * inverse_of_non_finite(q);
-    const int k = unit_exponent(q), j = unit_exponent(p);
-    const quaternion<T> s = scaled(q, k);
-    const T n = squared_norm(s);
-    const quaternion<T> r = scaled(p, j) * conjugate(s);
-    return scaled(quaternion<T>{r.w / n, r.x / n, r.y / n, r.z / n}, k - j);
+    return divide_uncommon(p, q);
   }
 }
 }  // namespace detail
@@ -240,7 +262,7 @@ template<class T> constexpr quaternion<T> unchecked_divide(const quaternion<T>& 
  *  NaN components in floating point, zero for exact scalars). In floating point, huge and tiny
  *  q work (scaled by a power of two), an infinite q (no NaN) inverts to 0 with the signs of q̄,
  *  and a NaN component gives NaN components. */
-template<field_scalar T> constexpr quaternion<T> inverse(const quaternion<T>& q) {
+template<field_scalar T> HAMILTON_INLINE constexpr quaternion<T> inverse(const quaternion<T>& q) {
   if (!HAMILTON_CHECK(!detail::is_zero(q), "inverse: the quaternion is zero")) {
     if constexpr (is_exact_scalar<T>) return quaternion<T>::zero();
   }
@@ -255,7 +277,7 @@ template<field_scalar T> constexpr std::optional<quaternion<T>> try_inverse(cons
  *  fewer than `p * inverse(q)`, within 4.5 eps |p / q| a component (tests/rotations.cpp).
  *  Precondition: q != 0 (if a handler returns: NaN components in floating point, zero for exact
  *  scalars). */
-template<field_scalar T> constexpr quaternion<T> operator/(const quaternion<T>& p, const quaternion<T>& q) {
+template<field_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator/(const quaternion<T>& p, const quaternion<T>& q) {
   if (!HAMILTON_CHECK(!detail::is_zero(q), "operator/: the quaternion divisor is zero")) {
     if constexpr (is_exact_scalar<T>) return quaternion<T>::zero();
   }
@@ -264,7 +286,7 @@ template<field_scalar T> constexpr quaternion<T> operator/(const quaternion<T>& 
 /** s / q = s q⁻¹. Precondition: q != 0. */
 template<ring_scalar T, detail::scalar_operand<T> U>
   requires field_scalar<detail::mixed_scalar_t<T, U>>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const U& s, const quaternion<T>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const U& s, const quaternion<T>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return quaternion<C>{C(s), C(0), C(0), C(0)} / detail::widen<C>(q);
 }
@@ -272,47 +294,47 @@ constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const U& s, const q
 // Mixed algebras: a quaternion over T with one over U computes in the wider type (as above):
 // `1 + 2_i + 0.5_j` is a quaternion<double>.
 template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
-constexpr bool operator==(const quaternion<T>& p, const quaternion<U>& q) {
+HAMILTON_INLINE constexpr bool operator==(const quaternion<T>& p, const quaternion<U>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return detail::widen<C>(p) == detail::widen<C>(q);
 }
 template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& p, const quaternion<U>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator+(const quaternion<T>& p, const quaternion<U>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return detail::widen<C>(p) + detail::widen<C>(q);
 }
 template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& p, const quaternion<U>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator-(const quaternion<T>& p, const quaternion<U>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return detail::widen<C>(p) - detail::widen<C>(q);
 }
 template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& p, const quaternion<U>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator*(const quaternion<T>& p, const quaternion<U>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return detail::widen<C>(p) * detail::widen<C>(q);
 }
 template<ring_scalar T, ring_scalar U> requires detail::mixable<T, U> && field_scalar<detail::mixed_scalar_t<T, U>>
-constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& p, const quaternion<U>& q) {
+HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(const quaternion<T>& p, const quaternion<U>& q) {
   using C = detail::mixed_scalar_t<T, U>;
   return detail::widen<C>(p) / detail::widen<C>(q);
 }
 
 // Compound assignment keeps the left operand's type, so it takes only what mixes into that
 // type (`quaternion<int> q; q *= 0.5;` does not compile).
-template<ring_scalar T> constexpr quaternion<T>& operator+=(quaternion<T>& p, const quaternion<T>& q) { return p = p + q; }
-template<ring_scalar T> constexpr quaternion<T>& operator-=(quaternion<T>& p, const quaternion<T>& q) { return p = p - q; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T>& operator+=(quaternion<T>& p, const quaternion<T>& q) { return p = p + q; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T>& operator-=(quaternion<T>& p, const quaternion<T>& q) { return p = p - q; }
 /** p *= q is p = p * q: q multiplies on the right. */
-template<ring_scalar T> constexpr quaternion<T>& operator*=(quaternion<T>& p, const quaternion<T>& q) { return p = p * q; }
-template<field_scalar T> constexpr quaternion<T>& operator/=(quaternion<T>& p, const quaternion<T>& q) { return p = p / q; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T>& operator*=(quaternion<T>& p, const quaternion<T>& q) { return p = p * q; }
+template<field_scalar T> HAMILTON_INLINE constexpr quaternion<T>& operator/=(quaternion<T>& p, const quaternion<T>& q) { return p = p / q; }
 template<ring_scalar T, detail::scalar_operand<T> U> requires std::same_as<detail::mixed_scalar_t<T, U>, T>
-constexpr quaternion<T>& operator*=(quaternion<T>& q, const U& s) { return q = q * s; }
+HAMILTON_INLINE constexpr quaternion<T>& operator*=(quaternion<T>& q, const U& s) { return q = q * s; }
 template<field_scalar T, detail::scalar_operand<T> U> requires std::same_as<detail::mixed_scalar_t<T, U>, T>
-constexpr quaternion<T>& operator/=(quaternion<T>& q, const U& s) { return q = q / s; }
+HAMILTON_INLINE constexpr quaternion<T>& operator/=(quaternion<T>& q, const U& s) { return q = q / s; }
 
 // Norm and normalization, over a real field
 /** |q| = √(w² + x² + y² + z²), without overflow or underflow for huge or tiny q; +inf if a
  *  component is infinite (even with a NaN, as C's hypot), else NaN if one is NaN. */
-template<real_field_scalar T> constexpr T norm(const quaternion<T>& q) { return detail::norm_of(q.w, q.x, q.y, q.z); }
+template<real_field_scalar T> HAMILTON_INLINE constexpr T norm(const quaternion<T>& q) { return detail::norm_of(q.w, q.x, q.y, q.z); }
 
 namespace detail {
 // The rare inputs of normalize: inf or NaN. NaN anywhere gives NaN; else the direction of the
@@ -323,30 +345,36 @@ template<class T> constexpr quaternion<T> normalize_non_finite(const quaternion<
   const T n = math::sqrt(squared_norm(d));
   return {d.w / n, d.x / n, d.y / n, d.z / n};
 }
-// The uncommon inputs of normalize: s / |s| for s = q 2^k, the power of two that keeps |s|
+// The uncommon inputs of normalize: s (1/|s|) for s = q 2^k, the power of two that keeps |s|
 // finite and of full precision when |q| would overflow or be subnormal; inf and NaN apart.
-template<class T> constexpr quaternion<T> normalize_uncommon(const quaternion<T>& q) {
+template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> normalize_uncommon(const quaternion<T>& q) {
   const T m = largest_magnitude(q.w, q.x, q.y, q.z);
   if (!math::detail::is_finite(m)) return normalize_non_finite(q);
   const quaternion<T> s = scaled(q, normalizing_exponent(m));
-  const T n = norm(s);
-  return {s.w / n, s.x / n, s.y / n, s.z / n};
+  const T r = T(1) / norm(s);
+  return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
-// q / |q|: the plain formula where plain_norm applies (one test; no square root for a unit q),
-// the same bits as the scaled form there; the rest apart.
-template<class T> constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
+// q (1/|q|): the plain formula where plain_norm applies (one test; no square root for a unit q),
+// the same bits as the scaled form there; the rest apart. One division and four multiplications
+// (as GLM's), where four divisions would take half as long again on the divider, for one
+// rounding more: within 2 ulps of the exact q/|q| (tests/rotations.cpp measures it).
+template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
   const T n = plain_norm(q.w, q.x, q.y, q.z);
-  if (n > T(0)) [[likely]] return {q.w / n, q.x / n, q.y / n, q.z / n};
+  if (n > T(0)) [[likely]] {
+    const T r = T(1) / n;
+    return {q.w * r, q.x * r, q.y * r, q.z * r};
+  }
   return normalize_uncommon(q);
 }
 }  // namespace detail
 
-/** q / |q|, the unit quaternion of q's direction, also for q near overflow or subnormal.
+/** q / |q|, the unit quaternion of q's direction, also for q near overflow or subnormal; computed
+ *  as q (1/|q|), within 2 ulps of the exact value a component, and exactly q for |q|² = 1.
  *  Precondition: q != 0; `try_normalize` is the checked form (if a handler returns: NaN
  *  components). An infinite q gives the direction of its infinite components
  *  (`normalize({inf, 1, 0, 0})` is 1; `{inf, -inf, 0, 0}` is (1, −1, 0, 0)/√2); a NaN component
  *  gives NaN components. */
-template<real_field_scalar T> constexpr quaternion<T> normalize(const quaternion<T>& q) {
+template<real_field_scalar T> HAMILTON_INLINE constexpr quaternion<T> normalize(const quaternion<T>& q) {
   if (!HAMILTON_CHECK(!detail::is_zero(q), "normalize: the quaternion is zero")) return detail::all_nan<T>();
   return detail::unchecked_normalize(q);
 }
@@ -360,13 +388,13 @@ template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_normali
  *  rounding (a long chain of products). No square root, no division, no check: for
  *  |q|² = 1 + δ the result has |q|² = 1 − 3δ²/4 + δ³/4 (plus a few ulps), so a step every few
  *  hundred float products (every few million in double) keeps `rotate`'s tolerance. */
-template<real_field_scalar T> constexpr quaternion<T> renormalize(const quaternion<T>& q) {
+template<real_field_scalar T> HAMILTON_INLINE constexpr quaternion<T> renormalize(const quaternion<T>& q) {
   return q * T((T(3) - squared_norm(q)) / T(2));
 }
 
 // The complex plane inside the quaternions, as the 1–i plane
 /** re + im i as a quaternion: `to_quaternion(complex<int>::i()) == quaternion<int>::i()`. */
-template<ring_scalar T> constexpr quaternion<T> to_quaternion(const complex<T>& c) { return {c.re, c.im, T(0), T(0)}; }
+template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> to_quaternion(const complex<T>& c) { return {c.re, c.im, T(0), T(0)}; }
 /** w + xi, or nullopt when q has a j or k part. */
 template<ring_scalar T> constexpr std::optional<complex<T>> try_to_complex(const quaternion<T>& q) {
   if (!(bool(q.y == T(0)) && bool(q.z == T(0)))) return std::nullopt;

@@ -13,7 +13,7 @@ namespace hamilton {
 
 /** The vector part of q v q̄, which is |q|² times the rotation of v by q; no division, so exact
  *  over any ring. With q = w + u: (w² − u·u) v + 2 (u·v) u + 2 w (u × v). */
-template<ring_scalar T> constexpr vec3<T> sandwich(const quaternion<T>& q, const vec3<T>& v) {
+template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> sandwich(const quaternion<T>& q, const vec3<T>& v) {
   const vec3<T> u = vec(q);
   return v * T(q.w * q.w - dot(u, u)) + u * T(T(2) * dot(u, v)) + cross(u, v) * T(T(2) * q.w);
 }
@@ -30,18 +30,22 @@ template<ring_scalar T> constexpr mat3<T> sandwich_matrix(const quaternion<T>& q
 }
 
 namespace detail {
-template<class T> constexpr vec3<T> unchecked_rotate(const quaternion<T>& q, const vec3<T>& v) {
+template<class T> HAMILTON_INLINE constexpr vec3<T> unchecked_rotate(const quaternion<T>& q, const vec3<T>& v) {
   const vec3<T> u = vec(q);
   const vec3<T> t = cross(u, v) * T(2);
   return v + t * q.w + cross(u, t);
 }
-template<class T> constexpr mat3<T> unchecked_to_matrix(const quaternion<T>& q) {
-  const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  const T one(1), two(2);
-  return {{{T(one - two * (yy + zz)), T(two * (xy - wz)), T(two * (xz + wy))},
-           {T(two * (xy + wz)), T(one - two * (xx + zz)), T(two * (yz - wx))},
-           {T(two * (xz - wy)), T(two * (yz + wx)), T(one - two * (xx + yy))}}};
+// Pre-doubled: with X = 2x, Y = 2y, Z = 2z, the products X x, Y x, ..., Z w are 2 x x, 2 x y, ...
+// exactly (but in the subnormal range, where they keep a bit more), so 1 − (Y y + Z z) is
+// 1 − 2(y² + z²): twelve multiplications where the written form takes eighteen.
+template<class T> HAMILTON_INLINE constexpr mat3<T> unchecked_to_matrix(const quaternion<T>& q) {
+  const T two(2), one(1);
+  const T X = two * q.x, Y = two * q.y, Z = two * q.z;
+  const T xX = X * q.x, yY = Y * q.y, zZ = Z * q.z;
+  const T xY = Y * q.x, xZ = Z * q.x, yZ = Z * q.y, wX = X * q.w, wY = Y * q.w, wZ = Z * q.w;
+  return {{{T(one - T(yY + zZ)), T(xY - wZ), T(xZ + wY)},
+           {T(xY + wZ), T(one - T(xX + zZ)), T(yZ - wX)},
+           {T(xZ - wY), T(yZ + wX), T(one - T(xX + yY))}}};
 }
 }  // namespace detail
 
@@ -50,7 +54,7 @@ template<class T> constexpr mat3<T> unchecked_to_matrix(const quaternion<T>& q) 
  *  Precondition: |q|² = 1 (exactly for exact scalars; within 2⁻²⁶ in double, 2⁻¹² in float);
  *  if a handler returns, the same formula applied to q as it is. NaN in q or v passes the check
  *  and gives NaN; an infinite component gives inf or NaN components, as the formula does. */
-template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) {
+template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
   return detail::unchecked_rotate(q, v);
@@ -59,7 +63,7 @@ template<ring_scalar T> constexpr vec3<T> rotate(const quaternion<T>& q, const v
 /** The rotation matrix R of a unit quaternion, `R * v == rotate(q, v)`:
  *  [1−2(y²+z²), 2(xy−wz), 2(xz+wy); 2(xy+wz), 1−2(x²+z²), 2(yz−wx); 2(xz−wy), 2(yz+wx), 1−2(x²+y²)].
  *  Precondition: |q|² = 1, as for `rotate` (if a handler returns: the same formula). */
-template<ring_scalar T> constexpr mat3<T> to_matrix(const quaternion<T>& q) {
+template<ring_scalar T> HAMILTON_INLINE constexpr mat3<T> to_matrix(const quaternion<T>& q) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_matrix: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
   return detail::unchecked_to_matrix(q);

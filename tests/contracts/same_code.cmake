@@ -1,7 +1,7 @@
 # Compiles SOURCE to assembly with COMPILER at -O2 and checks that each function checked_NAME
 # has the same instructions as plain_NAME (local label numbers and comments aside).
-# cmake -DCOMPILER=c++ -DINCLUDE=dir -DSOURCE=file.cpp -DOUTPUT=file.s -DNAMES=a,b -P same_code.cmake
-execute_process(COMMAND "${COMPILER}" -std=c++20 -O2 -ffp-contract=off -fno-asynchronous-unwind-tables "-I${INCLUDE}"
+# cmake -DCOMPILER=c++ -DINCLUDE=dir -DSOURCE=file.cpp -DOUTPUT=file.s -DNAMES=a,b [-DFLAGS=...] -P same_code.cmake
+execute_process(COMMAND "${COMPILER}" -std=c++20 -O2 -ffp-contract=off -fno-asynchronous-unwind-tables ${FLAGS} "-I${INCLUDE}"
                         -S -o "${OUTPUT}" "${SOURCE}" RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "compiling ${SOURCE} failed:\n${err}")
@@ -16,6 +16,7 @@ function(body name out)
   string(FIND "${rest}" "\t.size\t${name}," end)
   string(SUBSTRING "${rest}" 0 ${end} code)
   string(REPLACE "\n${name}:" "\nNAME:" code "${code}")
+  string(REPLACE "${name}.cold" "NAME.cold" code "${code}")  # g++'s cold part, split off
   string(REGEX REPLACE "#[^\n]*" "" code "${code}")
   string(REGEX REPLACE "\\.L[A-Za-z_]*[0-9]+" ".L" code "${code}")
   string(REGEX REPLACE "[ \t]+\n" "\n" code "${code}")

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
 #include "../math/detail/fp.hpp"
 #include "../math/sqrt.hpp"
@@ -31,26 +32,43 @@ template<class T> inline constexpr T plain_floor = math::detail::power_of_two<T>
 
 // Every component is below plain_bound in magnitude, so also finite and not NaN: comparisons
 // only, which constant evaluation allows on a NaN (it refuses arithmetic on one).
-template<class T, class... U> constexpr bool below_plain_bound(const T& a, const U&... rest) {
+template<class T, class... U> HAMILTON_INLINE constexpr bool below_plain_bound(const T& a, const U&... rest) {
   return ((-plain_bound<T> < a && a < plain_bound<T>) && ... && (-plain_bound<T> < T(rest) && T(rest) < plain_bound<T>));
 }
 
-// The common case of the norm, one test and no scaling: √(a² + b² + c² + d²) where every
-// component is below plain_bound and the sum of squares is at least plain_floor (exactly 1,
-// with no square root, where the sum is 1); 0 otherwise (zero, tiny, huge, inf or NaN), where
-// the caller takes its uncommon path.
-template<class T> constexpr T plain_norm(const T& a, const T& b, const T& c, const T& d) {
-  if (!below_plain_bound(a, b, c, d)) return T(0);
-  const T s = a * a + b * b + c * c + d * d;
-  if (s == T(1)) return s;  // √1 = 1: the same bits, about 60 Clang steps fewer
-  return s < plain_floor<T> ? T(0) : math::sqrt(s);
+// The plain range as a test of a computed sum of squares s: plain_floor <= s < plain_ceiling =
+// 2^(2E). A square below 2^(2E) is that of a component below 2^E = plain_bound (rounding is
+// monotone, and s is at least each of its squares), so this one test of two comparisons says all
+// that below_plain_bound and the floor say, where they would take ten; an inf or NaN s fails it.
+template<class T> inline constexpr T plain_ceiling = math::detail::power_of_two<T>(2 * plain_exponent<T>);
+template<class T> HAMILTON_INLINE constexpr bool is_plain_sum(const T& s) { return plain_floor<T> <= s && s < plain_ceiling<T>; }
+
+// a² + b² + ... in that order, for the plain-range test is_plain_sum: at run time computed
+// directly (an overflow gives inf, which fails the test); in constant evaluation, which refuses
+// an overflow (GCC) or a NaN (Clang), 0 unless every component is below plain_bound, where the
+// sum is safe (0 fails the test too). The same inputs pass the test in both.
+template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(const T& a, const U&... rest) {
+  if (std::is_constant_evaluated() && !below_plain_bound(a, rest...)) return T(0);
+  return ((a * a) + ... + (T(rest) * T(rest)));
+}
+
+// The common case of the norm, one test and no scaling: √(a² + b² + ...) (two to four
+// components) where the sum of squares is in the plain range (is_plain_sum; in constant
+// evaluation exactly 1, with no square root, where the sum is 1: the same bits, about 60 Clang
+// steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the caller takes its uncommon
+// path.
+template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
+  const T s = plain_sum_of_squares(a, rest...);
+  if (!is_plain_sum(s)) return T(0);
+  if (std::is_constant_evaluated() && s == T(1)) return s;
+  return math::sqrt(s);
 }
 
 // The uncommon cases of the norm: an infinite component gives +inf, else a NaN gives NaN, with
 // no arithmetic on either (constant evaluation refuses it); zero gives 0; else the components
 // are scaled by a power of two (exactly) so that the squares neither overflow nor underflow,
 // unless the largest one is in the plain range after all.
-template<class T> constexpr T norm_of_uncommon(const T& a, const T& b, const T& c, const T& d) {
+template<class T> [[gnu::cold, gnu::noinline]] constexpr T norm_of_uncommon(const T& a, const T& b, const T& c, const T& d) {
   namespace fp = math::detail;
   if (fp::is_inf(a) || fp::is_inf(b) || fp::is_inf(c) || fp::is_inf(d)) return std::numeric_limits<T>::infinity();
   if (fp::is_nan(a) || fp::is_nan(b) || fp::is_nan(c) || fp::is_nan(d)) return std::numeric_limits<T>::quiet_NaN();
@@ -66,7 +84,7 @@ template<class T> constexpr T norm_of_uncommon(const T& a, const T& b, const T& 
 
 // |q| = √(a² + b² + c² + d²), without overflow or underflow: plain_norm where it applies, else
 // the uncommon cases (+inf for an infinite component, else NaN for a NaN).
-template<class T> constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
+template<class T> HAMILTON_INLINE constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
   const T n = plain_norm(a, b, c, d);
   return n > T(0) ? n : norm_of_uncommon(a, b, c, d);
 }
@@ -91,7 +109,7 @@ template<class T> constexpr int normalizing_exponent(const T& m) {
   return 0;
 }
 // c 2^k, with c itself for k = 0 (the ordinary range computes the same bits as without scaling).
-template<class T> constexpr T scaled_by(const T& c, int k) { return k == 0 ? c : math::detail::scale_by_power_of_two(c, k); }
+template<class T> HAMILTON_INLINE constexpr T scaled_by(const T& c, int k) { return k == 0 ? c : math::detail::scale_by_power_of_two(c, k); }
 }  // namespace detail
 
 }  // namespace hamilton
