@@ -147,7 +147,7 @@ template<class T> void real_field(const T& a, const T& b) {
   keep(norm(u)); keep(normalize(u)); keep(try_normalize(u));
   const quaternion<T> p{a, b, a, b}, q{b, a, b, a};
   keep(norm(p)); keep(normalize(p)); keep(try_normalize(p)); keep(renormalize(p));
-  keep(from_axis_angle(u, a)); keep(try_from_axis_angle(u, a)); keep(to_axis_angle(p));
+  keep(from_axis_angle(u, a)); keep(from_unit_axis_angle(u, a)); keep(try_from_axis_angle(u, a)); keep(to_axis_angle(p));
   keep(angular_distance(p, q));
   keep(nlerp(p, q, a)); keep(slerp(p, q, a));
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));

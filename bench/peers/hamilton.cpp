@@ -1,0 +1,90 @@
+// bench/peers/hamilton.cpp: hamilton's kernels, its public functions in plain loops, in the
+// default check mode of a release build (NDEBUG: IGNORE).
+#include <hamilton.hpp>
+
+#include <concepts>
+
+#include "suite.hpp"
+
+namespace peers::with_hamilton {
+
+// hamilton::from_unit_axis_angle (a unit axis taken on trust, the peers' contract), where the
+// headers have it: an unqualified call, found by argument-dependent lookup at instantiation, so
+// that this file compiles with and without it.
+template<class T>
+concept has_unit_axis_form = requires(const hamilton::vec3<T>& axis, const T& angle) {
+  { from_unit_axis_angle(axis, angle) } -> std::same_as<hamilton::quaternion<T>>;
+};
+// The call itself, out of the class (whose member of that name would hide hamilton's).
+template<class T> hamilton::quaternion<T> unit_axis_angle(const hamilton::vec3<T>& axis, const T& angle) {
+  return from_unit_axis_angle(axis, angle);
+}
+
+template<class T> struct kernels {
+  using Q = hamilton::quaternion<T>;
+  using V = hamilton::vec3<T>;
+  using M = hamilton::mat3<T>;
+
+  static Q to_native(const quat<T>& q) { return {q.w, q.x, q.y, q.z}; }
+  static V to_native(const vec<T>& v) { return {v.x, v.y, v.z}; }
+  static quat<T> common(const Q& q) { return {q.w, q.x, q.y, q.z}; }
+  static vec<T> common(const V& v) { return {v.x, v.y, v.z}; }
+  static mat<T> common(const M& m) {
+    mat<T> r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r.m[i][j] = m(std::size_t(i), std::size_t(j));
+    return r;
+  }
+
+  static void product(const Q* p, const Q* q, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = p[i] * q[i];
+  }
+  static void product8(const Q* q, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = q[i] * q[i + 1] * q[i + 2] * q[i + 3] * q[i + 4] * q[i + 5] * q[i + 6] * q[i + 7];
+  }
+  static void rotate(const Q* q, const V* v, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::rotate(q[i], v[i]);
+  }
+  static void rotate_many(Q q, const V* v, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::rotate(q, v[i]);
+  }
+  static void to_matrix(const Q* q, M* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::to_matrix(q[i]);
+  }
+  static void normalize(const Q* a, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::normalize(a[i]);
+  }
+  static void inverse(const Q* a, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::inverse(a[i]);
+  }
+  static void divide(const Q* a, const Q* b, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = a[i] / b[i];
+  }
+  static void slerp(const Q* p, const Q* q, const T* t, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::slerp(p[i], q[i], t[i]);
+  }
+  static void nlerp(const Q* p, const Q* q, const T* t, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::nlerp(p[i], q[i], t[i]);
+  }
+  static void from_axis_angle(const V* axis, const T* angle, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::from_axis_angle(axis[i], angle[i]);
+  }
+  static void from_unit_axis_angle(const V* axis, const T* angle, Q* r, std::size_t n)
+    requires has_unit_axis_form<T>
+  {
+    for (std::size_t i = 0; i < n; ++i) r[i] = unit_axis_angle(axis[i], angle[i]);
+  }
+  static void to_axis_angle(const Q* q, V* axis, T* angle, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const hamilton::axis_angle<T> a = hamilton::to_axis_angle(q[i]);
+      axis[i] = a.axis;
+      angle[i] = a.angle;
+    }
+  }
+};
+
+}  // namespace peers::with_hamilton
+
+namespace peers {
+PEERS_FACTORY(hamilton, with_hamilton::kernels)
+}  // namespace peers
