@@ -70,7 +70,7 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
   // The common case, one test: |p − r|² at least slerp_common_floor and |p + r|² in the plain
   // range (detail/norm.hpp), so that neither overflows and Ω is far from 0
   const quaternion<T> d = p - r, e = p + r;
-  const T a2 = detail::plain_sum_of_squares(d.w, d.x, d.y, d.z), b2 = detail::plain_sum_of_squares(e.w, e.x, e.y, e.z);
+  const T a2 = detail::plain_squared_norm(d), b2 = detail::plain_squared_norm(e);
   if (detail::slerp_common_floor<T> <= a2 && a2 < detail::plain_ceiling<T> && detail::is_plain_sum(b2)) [[likely]] {
     const T a = math::sqrt(a2), b = math::sqrt(b2), h2 = a2 + b2;
     const T omega = T(2) * math::atan2(a, b);

@@ -73,7 +73,7 @@ template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator-(const 
 //  -ffp-contract=off, which would change the bits. Elsewhere the plain form. (Integers: always
 //  plain, −INT_MIN.)
 template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
-  if constexpr (detail::simd_scalar<T>) {
+  if constexpr (detail::simd_product_scalar<T>) {
     if (!std::is_constant_evaluated()) return detail::simd_product(p, q);
   }
   if constexpr (std::is_floating_point_v<T> && detail::gcc_fuses_mixed_lanes) {
@@ -148,14 +148,25 @@ HAMILTON_INLINE constexpr quaternion<detail::mixed_scalar_t<T, U>> operator/(con
 
 /** q̄ = w − xi − yj − zk; `conjugate(p * q) == conjugate(q) * conjugate(p)`. */
 template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> conjugate(const quaternion<T>& q) { return {q.w, T(-q.x), T(-q.y), T(-q.z)}; }
-/** The four-dimensional inner product p.w q.w + p.x q.x + p.y q.y + p.z q.z. */
+/** The four-dimensional inner product p.w q.w + p.x q.x + p.y q.y + p.z q.z, summed in pairs:
+ *  (p.w q.w + p.y q.y) + (p.x q.x + p.z q.z) (at run time, float and double on targets with vector
+ *  units, one vector product and two additions of halves, detail/simd.hpp: the same bits). */
 template<ring_scalar T> HAMILTON_INLINE constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) {
-  return T(p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z);
+  if constexpr (detail::simd_scalar<T>) {
+    if (!std::is_constant_evaluated()) return detail::simd_dot(p, q);
+  }
+  return T(T(p.w * q.w + p.y * q.y) + T(p.x * q.x + p.z * q.z));
 }
 /** |q|² = q q̄ = w² + x² + y² + z²; `squared_norm(p * q) == squared_norm(p) * squared_norm(q)`. */
 template<ring_scalar T> HAMILTON_INLINE constexpr T squared_norm(const quaternion<T>& q) { return dot(q, q); }
 
 namespace detail {
+// |q|² for the plain-range test (detail/norm.hpp): squared_norm at run time (an overflow gives
+// inf, which fails the test), in constant evaluation only where it cannot overflow: the same bits.
+template<class T> HAMILTON_INLINE constexpr T plain_squared_norm(const quaternion<T>& q) {
+  if (std::is_constant_evaluated()) return plain_sum_of_squares(q.w, q.x, q.y, q.z);
+  return squared_norm(q);
+}
 template<class T> HAMILTON_INLINE constexpr bool is_zero(const quaternion<T>& q) {
   return bool(q.w == T(0)) && bool(q.x == T(0)) && bool(q.y == T(0)) && bool(q.z == T(0));
 }
@@ -209,7 +220,7 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_inverse(cons
   } else {
     // The common case, one test: |q|² in the plain range (detail/norm.hpp), where scaling would
     // change nothing but the exponents
-    const T n = plain_sum_of_squares(q.w, q.x, q.y, q.z);
+    const T n = plain_squared_norm(q);
     if (is_plain_sum(n)) [[likely]] {
       if constexpr (simd_scalar<T>) {
         if (!std::is_constant_evaluated()) return simd_conjugate_divided(q, n);
@@ -244,9 +255,9 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_divide(const
     // The common case, one test each: |p|² and |q|² in the plain range, where the products and
     // |q|² neither overflow nor lose precision to underflow (a subnormal product is 2^-900 below
     // |p||q|)
-    const T n = plain_sum_of_squares(q.w, q.x, q.y, q.z);
-    if (is_plain_sum(n) && is_plain_sum(plain_sum_of_squares(p.w, p.x, p.y, p.z))) [[likely]] {
-      if constexpr (simd_scalar<T>) {
+    const T n = plain_squared_norm(q);
+    if (is_plain_sum(n) && is_plain_sum(plain_squared_norm(p))) [[likely]] {
+      if constexpr (simd_product_scalar<T>) {
         if (!std::is_constant_evaluated()) return simd_divide(p, q, n);
       }
       const quaternion<T> r = p * conjugate(q);
@@ -354,14 +365,17 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> normalize
   const T r = T(1) / norm(s);
   return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
-// q (1/|q|): the plain formula where plain_norm applies (one test; no square root for a unit q),
+// q (1/|q|): the plain formula where |q|² is in the plain range (one test; no square root for a unit q in constant evaluation),
 // the same bits as the scaled form there; the rest apart. One division and four multiplications
 // (as GLM's), where four divisions would take half as long again on the divider, for one
 // rounding more: within 2 ulps of the exact q/|q| (tests/rotations.cpp measures it).
 template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
-  const T n = plain_norm(q.w, q.x, q.y, q.z);
+  const T n = plain_root_of(plain_squared_norm(q));
   if (n > T(0)) [[likely]] {
     const T r = T(1) / n;
+    if constexpr (simd_scalar<T>) {
+      if (!std::is_constant_evaluated()) return simd_multiplied(q, r);
+    }
     return {q.w * r, q.x * r, q.y * r, q.z * r};
   }
   return normalize_uncommon(q);

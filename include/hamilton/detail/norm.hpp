@@ -36,6 +36,14 @@ template<class T, class... U> HAMILTON_INLINE constexpr bool below_plain_bound(c
   return ((-plain_bound<T> < a && a < plain_bound<T>) && ... && (-plain_bound<T> < T(rest) && T(rest) < plain_bound<T>));
 }
 
+// a² + b² (+ c²), left to right as a vec3's dot; of four components, in pairs as a quaternion's:
+// (a² + c²) + (b² + d²).
+template<class T> HAMILTON_INLINE constexpr T sum_of_squares(const T& a, const T& b) { return a * a + b * b; }
+template<class T> HAMILTON_INLINE constexpr T sum_of_squares(const T& a, const T& b, const T& c) { return a * a + b * b + c * c; }
+template<class T> HAMILTON_INLINE constexpr T sum_of_squares(const T& a, const T& b, const T& c, const T& d) {
+  return (a * a + c * c) + (b * b + d * d);
+}
+
 // The plain range as a test of a computed sum of squares s: plain_floor <= s < plain_ceiling =
 // 2^(2E). A square below 2^(2E) is that of a component below 2^E = plain_bound (rounding is
 // monotone, and s is at least each of its squares), so this one test of two comparisons says all
@@ -49,19 +57,21 @@ template<class T> HAMILTON_INLINE constexpr bool is_plain_sum(const T& s) { retu
 // sum is safe (0 fails the test too). The same inputs pass the test in both.
 template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(const T& a, const U&... rest) {
   if (std::is_constant_evaluated() && !below_plain_bound(a, rest...)) return T(0);
-  return ((a * a) + ... + (T(rest) * T(rest)));
+  return sum_of_squares(a, T(rest)...);
 }
 
 // The common case of the norm, one test and no scaling: √(a² + b² + ...) (two to four
-// components) where the sum of squares is in the plain range (is_plain_sum; in constant
+// components; plain_root_of takes the sum s) where the sum of squares is in the plain range (is_plain_sum; in constant
 // evaluation exactly 1, with no square root, where the sum is 1: the same bits, about 60 Clang
 // steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the caller takes its uncommon
 // path.
-template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
-  const T s = plain_sum_of_squares(a, rest...);
+template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s) {
   if (!is_plain_sum(s)) return T(0);
   if (std::is_constant_evaluated() && s == T(1)) return s;
   return math::sqrt(s);
+}
+template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
+  return plain_root_of(plain_sum_of_squares(a, rest...));
 }
 
 // The uncommon cases of the norm: an infinite component gives +inf, else a NaN gives NaN, with
@@ -75,11 +85,11 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr T norm_of_uncommon(cons
   const T m = largest_magnitude(a, b, c, d);
   if (m == T(0)) return T(0);
   const int e = fp::exponent_field(m) - fp::ieee<T>::bias;
-  if (e > -plain_exponent<T> && e < plain_exponent<T>) return math::sqrt(a * a + b * b + c * c + d * d);
+  if (e > -plain_exponent<T> && e < plain_exponent<T>) return math::sqrt(sum_of_squares(a, b, c, d));
   const int shift = unit_scale_shift(m);
   const T sa = fp::scale_by_power_of_two(a, shift), sb = fp::scale_by_power_of_two(b, shift),
           sc = fp::scale_by_power_of_two(c, shift), sd = fp::scale_by_power_of_two(d, shift);
-  return fp::scale_by_power_of_two(math::sqrt(sa * sa + sb * sb + sc * sc + sd * sd), -shift);
+  return fp::scale_by_power_of_two(math::sqrt(sum_of_squares(sa, sb, sc, sd)), -shift);
 }
 
 // |q| = √(a² + b² + c² + d²), without overflow or underflow: plain_norm where it applies, else

@@ -31,6 +31,14 @@ namespace hamilton::detail {
 
 /** float and double on a target with vector forms (HAMILTON_SIMD). */
 template<class T> inline constexpr bool simd_scalar = HAMILTON_SIMD && is_ieee_scalar<T>;
+/** The types whose product (and division) takes its vector form: float, and double under g++.
+ *  Clang vectorizes a loop of scalar double products across elements, two at a time, which the
+ *  two-halves form would prevent (a loop of 8-fold products: 14 ns an element against 63). */
+#if defined(__clang__)
+template<class T> inline constexpr bool simd_product_scalar = simd_scalar<T> && std::is_same_v<T, float>;
+#else
+template<class T> inline constexpr bool simd_product_scalar = simd_scalar<T>;
+#endif
 
 #if HAMILTON_SIMD
 template<class T> struct simd4 {};
@@ -66,18 +74,17 @@ typedef unsigned long long simd2_mask __attribute__((vector_size(16)));
 template<bool conjugate_q, class Q, class F> HAMILTON_INLINE inline Q simd_product_halves(const Q& p, const Q& q, const F& finish) {
   using V = simd2_double;
   using M = simd2_mask;
-  using W = simd4<double>::type;  // held as two halves by the compiler, and only split here
   constexpr unsigned long long s = 0x8000000000000000ull;
   auto flip = [](const V& v, const M& m) { return __builtin_bit_cast(V, __builtin_bit_cast(M, v) ^ m); };
   auto swap = [](const V& v) { return __builtin_shufflevector(v, v, 1, 0); };
-  const W a = __builtin_bit_cast(W, q), b = __builtin_bit_cast(W, p);
-  V a_lo = __builtin_shufflevector(a, a, 0, 1), a_hi = __builtin_shufflevector(a, a, 2, 3);
+  // The halves and the broadcasts built from the components, which the compiler then loads
+  // directly, or takes from the registers of a product just computed
+  V a_lo{q.w, q.x}, a_hi{q.y, q.z};
   if constexpr (conjugate_q) {
     a_lo = flip(a_lo, M{0, s});
     a_hi = flip(a_hi, M{s, s});
   }
-  const V pw = __builtin_shufflevector(b, b, 0, 0), px = __builtin_shufflevector(b, b, 1, 1),
-          py = __builtin_shufflevector(b, b, 2, 2), pz = __builtin_shufflevector(b, b, 3, 3);
+  const V pw{p.w, p.w}, px{p.x, p.x}, py{p.y, p.y}, pz{p.z, p.z};
   const V lo = (pw * a_lo + flip(py * a_hi, M{s, 0})) + swap(flip(px * a_lo, M{0, s}) - pz * a_hi);
   const V hi = (pw * a_hi + flip(py * a_lo, M{0, s})) + swap(flip(px * a_hi, M{0, s}) + pz * a_lo);
   struct halves { V lo, hi; };
@@ -104,6 +111,24 @@ HAMILTON_INLINE inline Q simd_product(const Q& p, const Q& q, const F& finish = 
     return __builtin_bit_cast(Q, finish(V(first + second)));
   }
 }
+// The inner product in pairs, (p.w q.w + p.y q.y) + (p.x q.x + p.z q.z): the lanes' products,
+// then the halves added, then the two lanes of the sum.
+template<class Q> HAMILTON_INLINE inline auto simd_dot(const Q& p, const Q& q) {
+  using T = decltype(p.w);
+  if constexpr (std::is_same_v<T, double>) {
+    typedef double V __attribute__((vector_size(16)));
+    using W = simd4<double>::type;
+    const W a = __builtin_bit_cast(W, p), b = __builtin_bit_cast(W, q);
+    const V t = __builtin_shufflevector(a, a, 0, 1) * __builtin_shufflevector(b, b, 0, 1) +
+                __builtin_shufflevector(a, a, 2, 3) * __builtin_shufflevector(b, b, 2, 3);
+    return T(t[0] + t[1]);
+  } else {
+    using V = typename simd4<T>::type;
+    const V m = __builtin_bit_cast(V, p) * __builtin_bit_cast(V, q);
+    const V t = m + __builtin_shufflevector(m, m, 2, 3, 0, 1);
+    return T(t[0] + t[1]);
+  }
+}
 // (q.w, −q.x, −q.y, −q.z) / n: the inverse q̄ / |q|² for n = |q|².
 template<class Q, class T> HAMILTON_INLINE inline Q simd_conjugate_divided(const Q& q, const T& n) {
   using V = typename simd4<T>::type;
@@ -112,6 +137,11 @@ template<class Q, class T> HAMILTON_INLINE inline Q simd_conjugate_divided(const
   return __builtin_bit_cast(Q, __builtin_bit_cast(V, __builtin_bit_cast(M, q) ^ m) / n);
 }
 
+// q r, each component: normalize's q (1/|q|).
+template<class Q, class T> HAMILTON_INLINE inline Q simd_multiplied(const Q& q, const T& r) {
+  using V = typename simd4<T>::type;
+  return __builtin_bit_cast(Q, __builtin_bit_cast(V, q) * r);
+}
 // p q̄ / n, each component: the common path of the division p / q, for n = |q|².
 template<class Q, class T> HAMILTON_INLINE inline Q simd_divide(const Q& p, const Q& q, const T& n) {
   return simd_product<true>(p, q, [&n](const auto& v) { return v / n; });
@@ -122,6 +152,8 @@ template<class Q, class T> HAMILTON_INLINE inline Q simd_divide(const Q& p, cons
 template<bool conjugate_q = false, class Q> Q simd_product(const Q& p, const Q& q);
 template<class Q, class T> Q simd_conjugate_divided(const Q& q, const T& n);
 template<class Q, class T> Q simd_divide(const Q& p, const Q& q, const T& n);
+template<class Q> decltype(Q::w) simd_dot(const Q& p, const Q& q);
+template<class Q, class T> Q simd_multiplied(const Q& q, const T& r);
 #endif
 
 }  // namespace hamilton::detail
