@@ -17,16 +17,24 @@ namespace hamilton {
 
 /** (1 − t) p + t q, componentwise: exactly p at t = 0 and exactly q at t = 1. */
 template<ring_scalar T>
-constexpr quaternion<T> lerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
+HAMILTON_INLINE constexpr quaternion<T> lerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
+  if constexpr (detail::simd_scalar<T>) {
+    if (!std::is_constant_evaluated()) return detail::simd_blend(p, T(T(1) - t), q, t);
+  }
   return p * T(T(1) - t) + q * t;
 }
 
 /** normalize((1 − t) p + t q'), where q' is q or −q, whichever is nearer p (the shorter arc):
  *  cheap, the right path, but not at constant speed. Precondition: the blend is not zero (as
  *  for `normalize`). */
+//  (1 − t) p + t (−q) is computed as (1 − t) p + (−t) q, the same bits.
 template<real_field_scalar T>
-constexpr quaternion<T> nlerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
-  return normalize(lerp(p, dot(p, q) < T(0) ? -q : q, t));
+HAMILTON_INLINE constexpr quaternion<T> nlerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
+  const T s = T(1) - t, u = dot(p, q) < T(0) ? T(-t) : t;
+  if constexpr (detail::simd_scalar<T>) {
+    if (!std::is_constant_evaluated()) return normalize(detail::simd_blend(p, s, q, u));
+  }
+  return normalize(p * s + q * u);
 }
 
 namespace detail {

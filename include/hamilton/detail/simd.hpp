@@ -55,7 +55,16 @@ template<> struct simd4_mask<double> {
   static constexpr unsigned long long sign = 0x8000000000000000ull;
 };
 
-// Q is a struct of four T (quaternion<T>), stored w, x, y, z.
+// Q is a struct of four T (quaternion<T>), stored w, x, y, z. A float quaternion is bit-cast to
+// its vector (one register either way); a double one is built from its components, which the
+// compiler loads directly from memory or assembles from the registers of a result just computed
+// (a bit cast of the struct to the four-lane vector, which SSE2 holds as two, went through a
+// store and reloads). simd4_of writes the vector of a quaternion into a variable (a function
+// returning a 32-byte vector would change the ABI without AVX).
+template<class V, class Q> HAMILTON_INLINE inline void simd4_of(const Q& q, V& v) {
+  if constexpr (std::is_same_v<decltype(q.w), float>) v = __builtin_bit_cast(V, q);
+  else v = V{q.w, q.x, q.y, q.z};
+}
 // The Hamilton product as quaternion.hpp's scalar formula sums it, in pairs, lanes (w, x, y, z):
 // (p.w q + p.y (−q.y, q.z, q.w, −q.x)) + (p.x (−q.x, q.w, −q.z, q.y) + p.z (−q.z, −q.y, q.x, q.w)),
 // which is w = (p.w q.w − p.y q.y) − (p.x q.x + p.z q.z), and so on. The signs are flipped after
@@ -117,10 +126,7 @@ template<class Q> HAMILTON_INLINE inline auto simd_dot(const Q& p, const Q& q) {
   using T = decltype(p.w);
   if constexpr (std::is_same_v<T, double>) {
     typedef double V __attribute__((vector_size(16)));
-    using W = simd4<double>::type;
-    const W a = __builtin_bit_cast(W, p), b = __builtin_bit_cast(W, q);
-    const V t = __builtin_shufflevector(a, a, 0, 1) * __builtin_shufflevector(b, b, 0, 1) +
-                __builtin_shufflevector(a, a, 2, 3) * __builtin_shufflevector(b, b, 2, 3);
+    const V t = V{p.w, p.x} * V{q.w, q.x} + V{p.y, p.z} * V{q.y, q.z};
     return T(t[0] + t[1]);
   } else {
     using V = typename simd4<T>::type;
@@ -134,13 +140,25 @@ template<class Q, class T> HAMILTON_INLINE inline Q simd_conjugate_divided(const
   using V = typename simd4<T>::type;
   using M = typename simd4_mask<T>::type;
   constexpr M m{0, simd4_mask<T>::sign, simd4_mask<T>::sign, simd4_mask<T>::sign};
-  return __builtin_bit_cast(Q, __builtin_bit_cast(V, __builtin_bit_cast(M, q) ^ m) / n);
+  V a;
+  simd4_of(q, a);
+  return __builtin_bit_cast(Q, __builtin_bit_cast(V, __builtin_bit_cast(M, a) ^ m) / n);
 }
 
 // q r, each component: normalize's q (1/|q|).
 template<class Q, class T> HAMILTON_INLINE inline Q simd_multiplied(const Q& q, const T& r) {
   using V = typename simd4<T>::type;
-  return __builtin_bit_cast(Q, __builtin_bit_cast(V, q) * r);
+  V a;
+  simd4_of(q, a);
+  return __builtin_bit_cast(Q, a * r);
+}
+// p s + q t, each component: lerp's blend.
+template<class Q, class T> HAMILTON_INLINE inline Q simd_blend(const Q& p, const T& s, const Q& q, const T& t) {
+  using V = typename simd4<T>::type;
+  V a, b;
+  simd4_of(p, a);
+  simd4_of(q, b);
+  return __builtin_bit_cast(Q, a * s + b * t);
 }
 // p q̄ / n, each component: the common path of the division p / q, for n = |q|².
 template<class Q, class T> HAMILTON_INLINE inline Q simd_divide(const Q& p, const Q& q, const T& n) {
@@ -154,6 +172,7 @@ template<class Q, class T> Q simd_conjugate_divided(const Q& q, const T& n);
 template<class Q, class T> Q simd_divide(const Q& p, const Q& q, const T& n);
 template<class Q> decltype(Q::w) simd_dot(const Q& p, const Q& q);
 template<class Q, class T> Q simd_multiplied(const Q& q, const T& r);
+template<class Q, class T> Q simd_blend(const Q& p, const T& s, const Q& q, const T& t);
 #endif
 
 }  // namespace hamilton::detail
