@@ -19,7 +19,7 @@ namespace hamilton {
 template<ring_scalar T>
 HAMILTON_INLINE constexpr quaternion<T> lerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
   if constexpr (detail::simd_scalar<T>) {
-    if (!std::is_constant_evaluated()) return detail::simd_blend(p, T(T(1) - t), q, t);
+    if (!__builtin_is_constant_evaluated()) return detail::simd_blend(p, T(T(1) - t), q, t);
   }
   return p * T(T(1) - t) + q * t;
 }
@@ -32,7 +32,7 @@ template<real_field_scalar T>
 HAMILTON_INLINE constexpr quaternion<T> nlerp(const quaternion<T>& p, const quaternion<T>& q, const std::type_identity_t<T>& t) {
   const T s = T(1) - t, u = dot(p, q) < T(0) ? T(-t) : t;
   if constexpr (detail::simd_scalar<T>) {
-    if (!std::is_constant_evaluated()) return normalize(detail::simd_blend(p, s, q, u));
+    if (!__builtin_is_constant_evaluated()) return normalize(detail::simd_blend(p, s, q, u));
   }
   return normalize(p * s + q * u);
 }

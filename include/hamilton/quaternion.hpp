@@ -74,7 +74,7 @@ template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator-(const 
 //  plain, −INT_MIN.)
 template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> operator*(const quaternion<T>& p, const quaternion<T>& q) {
   if constexpr (detail::simd_product_scalar<T>) {
-    if (!std::is_constant_evaluated()) return detail::simd_product(p, q);
+    if (!__builtin_is_constant_evaluated()) return detail::simd_product(p, q);
   }
   if constexpr (std::is_floating_point_v<T> && detail::gcc_fuses_mixed_lanes) {
     const T nx = -p.x, ny = -p.y, nz = -p.z;
@@ -153,7 +153,7 @@ template<ring_scalar T> HAMILTON_INLINE constexpr quaternion<T> conjugate(const 
  *  units, one vector product and two additions of halves, detail/simd.hpp: the same bits). */
 template<ring_scalar T> HAMILTON_INLINE constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) {
   if constexpr (detail::simd_scalar<T>) {
-    if (!std::is_constant_evaluated()) return detail::simd_dot(p, q);
+    if (!__builtin_is_constant_evaluated()) return detail::simd_dot(p, q);
   }
   return T(T(p.w * q.w + p.y * q.y) + T(p.x * q.x + p.z * q.z));
 }
@@ -164,7 +164,7 @@ namespace detail {
 // |q|² for the plain-range test (detail/norm.hpp): squared_norm at run time (an overflow gives
 // inf, which fails the test), in constant evaluation only where it cannot overflow: the same bits.
 template<class T> HAMILTON_INLINE constexpr T plain_squared_norm(const quaternion<T>& q) {
-  if (std::is_constant_evaluated()) return plain_sum_of_squares(q.w, q.x, q.y, q.z);
+  if (__builtin_is_constant_evaluated()) return plain_sum_of_squares(q.w, q.x, q.y, q.z);
   return squared_norm(q);
 }
 template<class T> HAMILTON_INLINE constexpr bool is_zero(const quaternion<T>& q) {
@@ -223,7 +223,7 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_inverse(cons
     const T n = plain_squared_norm(q);
     if (is_plain_sum(n)) [[likely]] {
       if constexpr (simd_scalar<T>) {
-        if (!std::is_constant_evaluated()) return simd_conjugate_divided(q, n);
+        if (!__builtin_is_constant_evaluated()) return simd_conjugate_divided(q, n);
       }
       return {q.w / n, -q.x / n, -q.y / n, -q.z / n};
     }
@@ -258,7 +258,7 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_divide(const
     const T n = plain_squared_norm(q);
     if (is_plain_sum(n) && is_plain_sum(plain_squared_norm(p))) [[likely]] {
       if constexpr (simd_product_scalar<T>) {
-        if (!std::is_constant_evaluated()) return simd_divide(p, q, n);
+        if (!__builtin_is_constant_evaluated()) return simd_divide(p, q, n);
       }
       const quaternion<T> r = p * conjugate(q);
       return {r.w / n, r.x / n, r.y / n, r.z / n};
@@ -374,7 +374,7 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(co
   if (n > T(0)) [[likely]] {
     const T r = T(1) / n;
     if constexpr (simd_scalar<T>) {
-      if (!std::is_constant_evaluated()) return simd_multiplied(q, r);
+      if (!__builtin_is_constant_evaluated()) return simd_multiplied(q, r);
     }
     return {q.w * r, q.x * r, q.y * r, q.z * r};
   }

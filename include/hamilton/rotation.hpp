@@ -39,10 +39,8 @@ template<class T> HAMILTON_INLINE constexpr vec3<T> unchecked_rotate(const quate
 // exactly (but in the subnormal range, where they keep a bit more), so 1 − (Y y + Z z) is
 // 1 − 2(y² + z²): twelve multiplications where the written form takes eighteen.
 template<class T> HAMILTON_INLINE constexpr mat3<T> unchecked_to_matrix(const quaternion<T>& q) {
-  const T two(2), one(1);
-  const T X = two * q.x, Y = two * q.y, Z = two * q.z;
-  const T xX = X * q.x, yY = Y * q.y, zZ = Z * q.z;
-  const T xY = Y * q.x, xZ = Z * q.x, yZ = Z * q.y, wX = X * q.w, wY = Y * q.w, wZ = Z * q.w;
+  const T two(2), one(1), X = two * q.x, Y = two * q.y, Z = two * q.z, xX = X * q.x, yY = Y * q.y, zZ = Z * q.z,
+          xY = Y * q.x, xZ = Z * q.x, yZ = Z * q.y, wX = X * q.w, wY = Y * q.w, wZ = Z * q.w;
   return {{{T(one - T(yY + zZ)), T(xY - wZ), T(xZ + wY)},
            {T(xY + wZ), T(one - T(xX + zZ)), T(yZ - wX)},
            {T(xZ - wY), T(yZ + wX), T(one - T(xX + yY))}}};

@@ -56,7 +56,7 @@ template<class T> HAMILTON_INLINE constexpr bool is_plain_sum(const T& s) { retu
 // an overflow (GCC) or a NaN (Clang), 0 unless every component is below plain_bound, where the
 // sum is safe (0 fails the test too). The same inputs pass the test in both.
 template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(const T& a, const U&... rest) {
-  if (std::is_constant_evaluated() && !below_plain_bound(a, rest...)) return T(0);
+  if (__builtin_is_constant_evaluated() && !below_plain_bound(a, rest...)) return T(0);
   return sum_of_squares(a, T(rest)...);
 }
 
@@ -67,7 +67,7 @@ template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(c
 // path.
 template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s) {
   if (!is_plain_sum(s)) return T(0);
-  if (std::is_constant_evaluated() && s == T(1)) return s;
+  if (__builtin_is_constant_evaluated() && s == T(1)) return s;
   return math::sqrt(s);
 }
 template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
