@@ -12,6 +12,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "support/collecting_reporter.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -139,25 +141,9 @@ template<class F> void register_all() {
                [](F x) { return hm::log(x); }, [](F x) { return std::log(x); });
 }
 
-// ---- Collecting the runs, and the table
-// The console output as usual, and each repetition's CPU time per call kept by name.
-class collecting_reporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, std::vector<double>> ns_per_call;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration && r.iterations > 0)
-        ns_per_call[r.benchmark_name()].push_back(r.cpu_accumulated_time * 1e9 / double(r.iterations) / double(n));
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
-}
+// ---- Collecting the runs (bench/support/collecting_reporter.hpp), and the table
+using hamilton_bench::collecting_reporter;
+using hamilton_bench::median;
 
 }  // namespace
 
@@ -174,7 +160,7 @@ int main(int argc, char** argv) {
   int count = int(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
-  collecting_reporter reporter;
+  collecting_reporter reporter(n);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
@@ -182,8 +168,8 @@ int main(int argc, char** argv) {
   std::printf("%-28s %-7s %13s %13s %8s\n", "function, inputs", "type", "hamilton ns", "libm ns", "ratio");
   for (const row_key& k : rows) {
     const std::string base = k.function + "/" + k.type;
-    const auto ours = reporter.ns_per_call.find("hamilton/" + base), libm = reporter.ns_per_call.find("libm/" + base);
-    if (ours == reporter.ns_per_call.end() || libm == reporter.ns_per_call.end()) continue;  // filtered out
+    const auto ours = reporter.ns_per_element.find("hamilton/" + base), libm = reporter.ns_per_element.find("libm/" + base);
+    if (ours == reporter.ns_per_element.end() || libm == reporter.ns_per_element.end()) continue;  // filtered out
     const double o = median(ours->second), l = median(libm->second);
     std::printf("%-28s %-7s %13.2f %13.2f %8.2f\n", k.function.c_str(), k.type.c_str(), o, l, o / l);
   }

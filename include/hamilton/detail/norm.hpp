@@ -51,7 +51,7 @@ template<class T> HAMILTON_INLINE constexpr T sum_of_squares(const T& a, const T
 template<class T> inline constexpr T plain_ceiling = math::detail::power_of_two<T>(2 * plain_exponent<T>);
 template<class T> HAMILTON_INLINE constexpr bool is_plain_sum(const T& s) { return plain_floor<T> <= s && s < plain_ceiling<T>; }
 
-// a² + b² + ... in that order, for the plain-range test is_plain_sum: at run time computed
+// sum_of_squares(a, b, ...), for the plain-range test is_plain_sum: at run time computed
 // directly (an overflow gives inf, which fails the test); in constant evaluation, which refuses
 // an overflow (GCC) or a NaN (Clang), 0 unless every component is below plain_bound, where the
 // sum is safe (0 fails the test too). The same inputs pass the test in both.
@@ -60,11 +60,10 @@ template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(c
   return sum_of_squares(a, T(rest)...);
 }
 
-// The common case of the norm, one test and no scaling: √(a² + b² + ...) (two to four
-// components; plain_root_of takes the sum s) where the sum of squares is in the plain range (is_plain_sum; in constant
-// evaluation exactly 1, with no square root, where the sum is 1: the same bits, about 60 Clang
-// steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the caller takes its uncommon
-// path.
+// The common case of the norm, one test and no scaling: √s for a sum of squares s in the plain
+// range (is_plain_sum; in constant evaluation exactly 1, with no square root, where s is 1: the
+// same bits, about 60 Clang steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the
+// caller takes its uncommon path. plain_norm takes the two to four components.
 template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s) {
   if (!is_plain_sum(s)) return T(0);
   if (__builtin_is_constant_evaluated() && s == T(1)) return s;

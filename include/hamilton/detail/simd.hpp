@@ -71,6 +71,10 @@ template<class V, class Q> HAMILTON_INLINE inline void simd4_of(const Q& q, V& v
 // the products (exact: (−b) c is −(b c)).
 // With conjugate_q, the product p q̄ (the signs of q's vector part flipped first, exactly); each
 // vector of the result goes through finish (the division of p / q) before it is stored.
+// v with the sign bits of mask m flipped: negation of chosen lanes, exactly (16-byte vectors).
+template<class V, class M> HAMILTON_INLINE inline V flip(const V& v, const M& m) {
+  return __builtin_bit_cast(V, __builtin_bit_cast(M, v) ^ m);
+}
 struct no_finish {
   template<class V> HAMILTON_INLINE const V& operator()(const V& v) const { return v; }
 };
@@ -84,7 +88,6 @@ template<bool conjugate_q, class Q, class F> HAMILTON_INLINE inline Q simd_produ
   using V = simd2_double;
   using M = simd2_mask;
   constexpr unsigned long long s = 0x8000000000000000ull;
-  auto flip = [](const V& v, const M& m) { return __builtin_bit_cast(V, __builtin_bit_cast(M, v) ^ m); };
   auto swap = [](const V& v) { return __builtin_shufflevector(v, v, 1, 0); };
   // The halves and the broadcasts built from the components, which the compiler then loads
   // directly, or takes from the registers of a product just computed
@@ -108,8 +111,7 @@ HAMILTON_INLINE inline Q simd_product(const Q& p, const Q& q, const F& finish = 
     using V = typename simd4<T>::type;
     using M = typename simd4_mask<T>::type;
     constexpr auto s = simd4_mask<T>::sign;
-    auto flip = [](const V& v, const M& m) { return __builtin_bit_cast(V, __builtin_bit_cast(M, v) ^ m); };
-    V a = __builtin_bit_cast(V, q);
+      V a = __builtin_bit_cast(V, q);
     if constexpr (conjugate_q) a = flip(a, M{0, s, s, s});
     const V b = __builtin_bit_cast(V, p);
     const V first = __builtin_shufflevector(b, b, 0, 0, 0, 0) * a +
