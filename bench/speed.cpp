@@ -2,8 +2,11 @@
 // Each benchmark maps an array of 4096 random inputs to an array of results; the repetitions of
 // all benchmarks run in random interleaved order. After the run, a table: the median CPU time
 // per call of each function, hamilton's and libm's, and their ratio.
-//   hamilton_speed [Google Benchmark flags]   defaults: --benchmark_repetitions=5
-//     --benchmark_enable_random_interleaving=true --benchmark_min_time=0.1
+//   hamilton_speed [--inputs=N] [Google Benchmark flags]   defaults: --inputs=4096
+//     --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_min_time=0.1
+// The same 4096 inputs come back every batch, and a branch predictor learns the branches that
+// they take (glibc's sinf on [-pi, pi] is about 4x faster so than on inputs it has not seen):
+// --inputs=65536 is a batch that the predictor cannot learn, the case of unpredictable inputs.
 #include <hamilton/math/sqrt.hpp>
 #include <hamilton/math/hypot.hpp>
 #include <hamilton/math/trig.hpp>
@@ -27,7 +30,7 @@
 namespace {
 
 namespace hm = hamilton::math;
-constexpr std::size_t n = 4096;
+std::size_t n = 4096;  // inputs a batch (--inputs=N)
 
 // ---- Inputs: 4096 values (or pairs) of a range, from a fixed seed
 template<class F> struct inputs { std::vector<F> a, b; };
@@ -110,35 +113,67 @@ void add_sincos(const std::string& label, std::shared_ptr<const inputs<F>> in, O
 
 template<class F> void register_all() {
   constexpr double pi = 3.141592653589793;
-  unsigned seed = sizeof(F) == 8 ? 1000 : 2000;
+  constexpr bool is_double = sizeof(F) == 8;
+  unsigned seed = is_double ? 1000 : 2000;
   auto uniform = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, false, ++seed); };
   auto uniform_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::uniform, true, ++seed); };
   auto exponents = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, false, ++seed); };
+  auto exponent_pairs = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform, true, ++seed); };
+  auto positive = [&](double lo, double hi) { return make_inputs<F>(lo, hi, spread::log_uniform_positive, false, ++seed); };
+  // "large" is the rest of the useful range: magnitudes spread over the exponents
+  const double e_max = is_double ? 1000 : 125;
 
-  add_unary<F>("sqrt [0, 1e6]", uniform(0, 1e6), [](F x) { return hm::sqrt(x); }, [](F x) { return std::sqrt(x); });
-  add_binary<F>("hypot [-100, 100]^2", uniform_pairs(-100, 100), [](F x, F y) { return hm::hypot(x, y); },
-                [](F x, F y) { return std::hypot(x, y); });
+  add_unary<F>("sqrt [0, pi]", uniform(0, pi), [](F x) { return hm::sqrt(x); }, [](F x) { return std::sqrt(x); });
+  add_unary<F>(is_double ? "sqrt 2^[-1000, 1000]" : "sqrt 2^[-125, 125]", positive(-e_max, e_max),
+               [](F x) { return hm::sqrt(x); }, [](F x) { return std::sqrt(x); });
+  auto hypot_ours = [](F x, F y) { return hm::hypot(x, y); };
+  auto hypot_libm = [](F x, F y) { return std::hypot(x, y); };
+  add_binary<F>("hypot [-pi, pi]^2", uniform_pairs(-pi, pi), hypot_ours, hypot_libm);
+  add_binary<F>(is_double ? "hypot 2^[-500, 500]^2" : "hypot 2^[-60, 60]^2", exponent_pairs(is_double ? -500 : -60, is_double ? 500 : 60),
+                hypot_ours, hypot_libm);
   const auto trig = uniform(-pi, pi), large = exponents(0, 73);
-  add_unary<F>("sin [-pi, pi]", trig, [](F x) { return hm::sin(x); }, [](F x) { return std::sin(x); });
-  add_unary<F>("sin |x| in [1, 1e22]", large, [](F x) { return hm::sin(x); }, [](F x) { return std::sin(x); });
-  add_unary<F>("cos [-pi, pi]", trig, [](F x) { return hm::cos(x); }, [](F x) { return std::cos(x); });
-  add_unary<F>("cos |x| in [1, 1e22]", large, [](F x) { return hm::cos(x); }, [](F x) { return std::cos(x); });
-  add_sincos<F>("sincos [-pi, pi]", trig,
-                [](F x, F& s, F& c) { const hm::sincos_result<F> r = hm::sincos(x); s = r.sin; c = r.cos; },
-                [](F x, F& s, F& c) {
-                  if constexpr (sizeof(F) == 8) ::sincos(x, &s, &c);
-                  else ::sincosf(x, &s, &c);
-                });
-  add_unary<F>("tan [-1.5, 1.5]", uniform(-1.5, 1.5), [](F x) { return hm::tan(x); }, [](F x) { return std::tan(x); });
+  auto sin_ours = [](F x) { return hm::sin(x); };
+  auto sin_libm = [](F x) { return std::sin(x); };
+  auto cos_ours = [](F x) { return hm::cos(x); };
+  auto cos_libm = [](F x) { return std::cos(x); };
+  auto tan_ours = [](F x) { return hm::tan(x); };
+  auto tan_libm = [](F x) { return std::tan(x); };
+  auto sincos_ours = [](F x, F& s, F& c) {
+    const hm::sincos_result<F> r = hm::sincos(x);
+    s = r.sin;
+    c = r.cos;
+  };
+  auto sincos_libm = [](F x, F& s, F& c) {
+    if constexpr (is_double) ::sincos(x, &s, &c);
+    else ::sincosf(x, &s, &c);
+  };
+  add_unary<F>("sin [-pi, pi]", trig, sin_ours, sin_libm);
+  add_unary<F>("sin |x| in [1, 1e22]", large, sin_ours, sin_libm);
+  add_unary<F>("cos [-pi, pi]", trig, cos_ours, cos_libm);
+  add_unary<F>("cos |x| in [1, 1e22]", large, cos_ours, cos_libm);
+  add_sincos<F>("sincos [-pi, pi]", trig, sincos_ours, sincos_libm);
+  add_sincos<F>("sincos |x| in [1, 1e22]", large, sincos_ours, sincos_libm);
+  add_unary<F>("tan [-pi, pi]", trig, tan_ours, tan_libm);
+  add_unary<F>("tan |x| in [1, 1e22]", large, tan_ours, tan_libm);
   const auto unit = uniform(-1, 1);
   add_unary<F>("asin [-1, 1]", unit, [](F x) { return hm::asin(x); }, [](F x) { return std::asin(x); });
   add_unary<F>("acos [-1, 1]", unit, [](F x) { return hm::acos(x); }, [](F x) { return std::acos(x); });
-  add_unary<F>("atan [-10, 10]", uniform(-10, 10), [](F x) { return hm::atan(x); }, [](F x) { return std::atan(x); });
-  add_binary<F>("atan2 [-10, 10]^2", uniform_pairs(-10, 10), [](F y, F x) { return hm::atan2(y, x); },
-                [](F y, F x) { return std::atan2(y, x); });
-  add_unary<F>("exp [-10, 10]", uniform(-10, 10), [](F x) { return hm::exp(x); }, [](F x) { return std::exp(x); });
-  add_unary<F>("log [2^-10, 2^10]", make_inputs<F>(-10, 10, spread::log_uniform_positive, false, ++seed),
-               [](F x) { return hm::log(x); }, [](F x) { return std::log(x); });
+  auto atan_ours = [](F x) { return hm::atan(x); };
+  auto atan_libm = [](F x) { return std::atan(x); };
+  add_unary<F>("atan [-pi, pi]", trig, atan_ours, atan_libm);
+  add_unary<F>("atan |x| in [1, 1e22]", large, atan_ours, atan_libm);
+  auto atan2_ours = [](F y, F x) { return hm::atan2(y, x); };
+  auto atan2_libm = [](F y, F x) { return std::atan2(y, x); };
+  add_binary<F>("atan2 [-pi, pi]^2", uniform_pairs(-pi, pi), atan2_ours, atan2_libm);
+  add_binary<F>("atan2 2^[-30, 30]^2", exponent_pairs(-30, 30), atan2_ours, atan2_libm);
+  auto exp_ours = [](F x) { return hm::exp(x); };
+  auto exp_libm = [](F x) { return std::exp(x); };
+  add_unary<F>("exp [-pi, pi]", trig, exp_ours, exp_libm);
+  add_unary<F>(is_double ? "exp [-700, 700]" : "exp [-87, 88]", is_double ? uniform(-700, 700) : uniform(-87, 88), exp_ours, exp_libm);
+  auto log_ours = [](F x) { return hm::log(x); };
+  auto log_libm = [](F x) { return std::log(x); };
+  add_unary<F>("log (0, pi]", uniform(0, pi), log_ours, log_libm);
+  add_unary<F>(is_double ? "log 2^[-1000, 1000]" : "log 2^[-125, 125]", positive(-e_max, e_max), log_ours, log_libm);
 }
 
 // ---- Collecting the runs (bench/support/collecting_reporter.hpp), and the table
@@ -148,15 +183,18 @@ using hamilton_bench::median;
 }  // namespace
 
 int main(int argc, char** argv) {
-  register_all<double>();
-  register_all<float>();
-
   // Our defaults first; flags given on the command line come later and win.
   std::vector<char*> args{argv[0]};
   std::string defaults[] = {"--benchmark_repetitions=5", "--benchmark_enable_random_interleaving=true",
                             "--benchmark_min_time=0.1"};
   for (std::string& d : defaults) args.push_back(d.data());
-  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--inputs=", 0) == 0) n = std::size_t(std::stoul(a.substr(9)));
+    else args.push_back(argv[i]);
+  }
+  register_all<double>();
+  register_all<float>();
   int count = int(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
@@ -164,7 +202,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  std::printf("\nmedian CPU time per call over the repetitions (4096 inputs a batch)\n");
+  std::printf("\nmedian CPU time per call over the repetitions (%zu inputs a batch)\n", n);
   std::printf("%-28s %-7s %13s %13s %8s\n", "function, inputs", "type", "hamilton ns", "libm ns", "ratio");
   for (const row_key& k : rows) {
     const std::string base = k.function + "/" + k.type;

@@ -55,3 +55,16 @@ TEST_CASE("sincos double: the compile-time table equals the run-time calls bit f
 TEST_CASE("sincos float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<sincos_case<float>>() == 0);
 }
+
+TEST_CASE("the float Payne-Hanek windows are the bits of 2/pi from the table of double reduction") {
+  namespace d = hamilton::math::detail;
+  for (std::size_t k = 0; k < d::float_windows.size(); ++k) {
+    const int g = int(k) + 143 - 150 - 1 + 63, i = g >> 6, s = g & 63;  // bit g of two_over_pi_bits
+    const std::uint64_t t0 = d::two_over_pi_bits[std::size_t(i)], t1 = d::two_over_pi_bits[std::size_t(i + 1)],
+                        t2 = d::two_over_pi_bits[std::size_t(i + 2)];
+    const std::uint64_t high = s == 0 ? t0 : (t0 << s) | (t1 >> (64 - s)), low = s == 0 ? t1 : (t1 << s) | (t2 >> (64 - s));
+    INFO("window " << k);
+    CHECK(d::float_windows[k].high == high);
+    CHECK(d::float_windows[k].low == low);
+  }
+}

@@ -115,7 +115,7 @@ constexpr double log_edge(double x) noexcept {
  *  x = k ln2/64 + r (Cody–Waite), e^x = 2^(k/64) (1 + p(r)) with a 64-entry table of 2^(j/64) and
  *  a degree-6 minimax p (Tang 1989). exp(±0) = 1, exp(+inf) = +inf, exp(−inf) = +0,
  *  exp(x > 709.78) = +inf, exp(x < −745.14) = +0, NaN gives NaN. */
-constexpr double exp(double x) noexcept {
+[[gnu::always_inline]] constexpr double exp(double x) noexcept {
   if (!(detail::abs(x) <= 700.0)) return detail::exp_edge(x);
   const detail::exp_reduced q = detail::exp_reduce(x);
   const double s = detail::from_bits<double>(q.scale_bits);
@@ -126,7 +126,7 @@ constexpr double exp(double x) noexcept {
  *  e^x = 2^(k/64) p(r) with the table of exp(double) and a degree-3 p. exp(±0) = 1,
  *  exp(+inf) = +inf, exp(−inf) = +0, exp(x > 88.7228) = +inf, exp(x < −103.98) = +0,
  *  NaN gives NaN. */
-constexpr float exp(float x) noexcept {
+[[gnu::always_inline]] constexpr float exp(float x) noexcept {
   if ((detail::to_bits(x) & ~detail::sign_mask<float>) >= detail::to_bits(88.0f)) {
     if (!(x <= 0x1.62e42ep+6f)) {  // above: e^x > FLT_MAX + ulp/2
       return detail::is_nan(x) ? x : std::numeric_limits<float>::infinity();
@@ -145,7 +145,7 @@ constexpr float exp(float x) noexcept {
  *  log x = k ln2 + log c + log1p(z/c − 1) with a 64-entry table of 1/c and log c and a degree-7
  *  minimax log1p (Tang 1990); z/c − 1 exact, so x near 1 needs no other path.
  *  log(±0) = −inf, log(x < 0) = NaN, log(1) = +0, log(+inf) = +inf, NaN gives NaN. */
-constexpr double log(double x) noexcept {
+[[gnu::always_inline]] constexpr double log(double x) noexcept {
   const std::uint64_t ix = detail::to_bits(x);
   if ((ix >> 52) - 1 >= 0x7fe) return detail::log_edge(x);  // not a positive normal number
   return detail::log_bits(ix);
@@ -154,7 +154,7 @@ constexpr double log(double x) noexcept {
 /** The natural logarithm within 1 ulp (about 0.5004), computed in double (the table of
  *  log(double), r = z/c − 1 exact, a degree-4 log1p) and rounded once. log(±0) = −inf,
  *  log(x < 0) = NaN, log(1) = +0, log(+inf) = +inf, NaN gives NaN. */
-constexpr float log(float x) noexcept {
+[[gnu::always_inline]] constexpr float log(float x) noexcept {
   std::uint32_t ix = detail::to_bits(x);
   if ((ix >> 23) - 1 >= 0xfe) {
     if (detail::is_nan(x)) return x;

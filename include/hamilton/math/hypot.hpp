@@ -17,12 +17,11 @@ namespace detail {
 // then one Newton step h − (h² − a² − b²)/(2h), where the residual is written (Borges) from
 // δ = h − b (exact when h ≤ 2b) or δ = h − a (exact: a ≤ h ≤ √2 a) as a(2δ − a) + δ(δ − 2(a − b))
 // or 2δ(a − 2b) + (4δ − b)b + δ², so that no term cancels badly.
-constexpr two_term<double> hypot_parts(double a, double b) noexcept {
-  const double h = math::sqrt(a * a + b * b);
+[[gnu::always_inline]] constexpr two_term<double> hypot_parts(double a, double b) noexcept {
+  const double h = sqrt_of_positive(a * a + b * b);
   const double d1 = h - b, r1 = a * (2.0 * d1 - a) + (d1 - 2.0 * (a - b)) * d1;
   const double d2 = h - a, r2 = 2.0 * d2 * (a - 2.0 * b) + ((4.0 * d2 - b) * b + d2 * d2);
-  const std::uint64_t use_r1 = -std::uint64_t(h <= 2.0 * b);  // a select by mask: GCC would branch
-  const double residual = from_bits<double>((to_bits(r1) & use_r1) | (to_bits(r2) & ~use_r1));
+  const double residual = select_less_equal(h, 2.0 * b, r1, r2);  // no branch
   return {h, -residual / (2.0 * h)};
 }
 
@@ -55,14 +54,16 @@ constexpr two_term<double> hypot_parts(double a, double b) noexcept {
  *  h − (h² − x² − y²)/(2h) with the residual computed without cancellation and without FMA;
  *  a subnormal result is rounded once. hypot(±inf, y) = +inf even for a NaN y; otherwise a NaN
  *  gives NaN; hypot(x, ±0) = |x|. */
-constexpr double hypot(double x, double y) noexcept {
+[[gnu::always_inline]] constexpr double hypot(double x, double y) noexcept {
   using namespace detail;
   // a = max(|x|, |y|), b = min: ordered as integers (NaN above inf), which compilers do not
   // turn into a slow vector shuffle
   const bits_t<double> bx = to_bits(x) & ~sign_mask<double>, by = to_bits(y) & ~sign_mask<double>;
-  const double a = from_bits<double>(bx < by ? by : bx), b = from_bits<double>(bx < by ? bx : by);
-  // One test for the common case (false for inf, NaN and 0)
-  if (!(a <= 0x1p450 && b >= 0x1p-450 && b >= a * 0x1p-27)) return hypot_uncommon(x, y, a, b);
+  const bits_t<double> ba = bx < by ? by : bx, bb = bx < by ? bx : by;
+  const double a = from_bits<double>(ba), b = from_bits<double>(bb);
+  // One test for the common case (false for inf, NaN and 0; b/a < 2^-27 goes out too, as its
+  // answer a is quicker than the square root)
+  if (!(ba <= to_bits(0x1p450) && bb >= to_bits(0x1p-450) && b >= a * 0x1p-27)) return hypot_uncommon(x, y, a, b);
   const two_term<double> h = hypot_parts(a, b);
   return h.hi + h.lo;
 }

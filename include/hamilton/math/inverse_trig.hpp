@@ -106,7 +106,7 @@ constexpr double atan(double x) noexcept {
   if (detail::is_nan(x)) return x;  // no arithmetic on a NaN: Clang refuses it in constant evaluation
   const double t = detail::abs(x);
   if (t < 0x1p-27) return x;  // atan(x) = x(1 − x²/3 ...) rounds to x
-  if (t > 0x1p66) return detail::copy_sign(detail::half_pi_hi, x);  // π/2 − 1/t rounds to π/2; inf
+  if (t > 0x1p53) return detail::copy_sign(detail::half_pi_hi, x);  // π/2 − 1/t rounds to π/2; inf
   const detail::two_term<double> a = detail::atan_parts(t, 0.0);
   return detail::copy_sign(a.hi + a.lo, x);
 }
@@ -117,10 +117,13 @@ constexpr float atan(float x) noexcept {
   using namespace detail;
   if (is_nan(x)) return x;
   const double t = abs(double(x));
+  // Above 2^26, π/2 − 1/t is within 2^-26 of π/2, which is 2^-25.9 above the midpoint below π/2
+  // rounded to float: the result is π/2 rounded (as the polynomial makes it), without the division
+  if (t > 0x1p26) return float(copy_sign(half_pi_hi, double(x)));  // also inf
   double u, base;
   if (t <= tan_pi_8) u = t, base = 0.0;
   else if (t <= tan_3pi_8) u = (t - 1.0) / (t + 1.0), base = quarter_pi_hi;
-  else u = -1.0 / t, base = half_pi_hi;  // also inf
+  else u = -1.0 / t, base = half_pi_hi;
   return float(copy_sign(base + atan_float_kernel(u), double(x)));
 }
 
@@ -157,7 +160,7 @@ constexpr double atan2(double y, double x) noexcept {
 /** atan2 for float, within 1 ulp. Method: in double (no scaling: |y/x| is within 2^±277),
  *  u = y/x, (y − x)/(y + x) or −x/y, each exact but for the one division, then as atan;
  *  π − that for x < 0. Special cases (zeros, infinities, NaN) as the double atan2. */
-constexpr float atan2(float y, float x) noexcept {
+[[gnu::always_inline]] constexpr float atan2(float y, float x) noexcept {
   using namespace detail;
   if (is_nan(x) || is_nan(y)) return is_nan(x) ? x : y;
   if (is_inf(x) || is_inf(y) || y == 0.0f || x == 0.0f) return float(atan2(double(y), double(x)));
@@ -190,7 +193,7 @@ constexpr double asin(double x) noexcept {
   // π/2 − 2(head + c + s·z·R(z)), where π/2 − 2·head is exact (head has 21 bits, the difference
   // is in [0.57, π/2] and a multiple of 2^-52) and the rest is small
   const double z = (1.0 - ax) * 0.5;  // exact
-  const double s = math::sqrt(z), head = high_half(s), c = (z - head * head) / (s + head);
+  const double s = sqrt_of_positive(z), head = high_half(s), c = (z - head * head) / (s + head);
   const double result = (half_pi_hi - 2.0 * head) + (half_pi_lo - 2.0 * (c + s * asin_rational(z)));
   return copy_sign(result, x);
 }
@@ -206,7 +209,7 @@ constexpr float asin(float x) noexcept {
     r = asin_float_kernel(ax, ax * ax);
   } else {
     const double z = (1.0 - ax) * 0.5;
-    r = half_pi_hi - 2.0 * asin_float_kernel(math::sqrt(z), z);
+    r = half_pi_hi - 2.0 * asin_float_kernel(sqrt_of_positive(z), z);
   }
   return float(copy_sign(r, double(x)));
 }
@@ -230,7 +233,7 @@ constexpr double acos(double x) noexcept {
     return d.hi + ((d.lo + half_pi_lo) - x * asin_rational(x * x));
   }
   const double z = (1.0 - ax) * 0.5;  // exact
-  const double s = math::sqrt(z), head = high_half(s), c = (z - head * head) / (s + head);
+  const double s = sqrt_of_positive(z), head = high_half(s), c = (z - head * head) / (s + head);
   const double rest = c + s * asin_rational(z);  // 2 asin(√z) = 2(head + rest)
   // x > 0: 2·head + 2·rest; x < 0: (π − 2·head) + (π_lo − 2·rest), π − 2·head exact (no branch)
   const double k = sign_as_one(x), two = 2.0 - 4.0 * k;
@@ -245,7 +248,7 @@ constexpr float acos(float x) noexcept {
   if (!(ax <= 1.0)) return is_nan(x) ? x : std::numeric_limits<float>::quiet_NaN();
   if (ax < 0.5) return float(half_pi_hi - copy_sign(asin_float_kernel(ax, ax * ax), double(x)));
   const double z = (1.0 - ax) * 0.5;
-  const double a = 2.0 * asin_float_kernel(math::sqrt(z), z);
+  const double a = 2.0 * asin_float_kernel(sqrt_of_positive(z), z);
   return float(sign_as_one(double(x)) * pi_hi + copy_sign(a, double(x)));  // π − a for x < 0
 }
 

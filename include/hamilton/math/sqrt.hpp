@@ -71,47 +71,93 @@ template<class F> constexpr F sqrt_special(F x) noexcept {
   if (is_nan(x) || x == F(0) || x > F(0)) return x;  // NaN, ±0, +inf
   return std::numeric_limits<F>::quiet_NaN();
 }
+
+// The instruction, at run time, where there is one (x86-64, AArch64, ARM with a VFP). On x86-64
+// through the compiler's builtin for it rather than inline asm, which gave the result register a
+// false dependency on its old value and stopped Clang vectorizing a loop of square roots; and
+// not __builtin_sqrt, which keeps an errno call. Without an instruction (has_sqrt_instruction<F>
+// false) sqrt_instruction is Newton's iteration, for finite x > 0 only.
+#if defined(__x86_64__) && defined(__SSE2__)
+template<class F> inline constexpr bool has_sqrt_instruction = true;
+typedef double sqrt_double2 __attribute__((vector_size(16)));
+typedef float sqrt_float4 __attribute__((vector_size(16)));
+inline double sqrt_instruction(double x) noexcept { return __builtin_ia32_sqrtsd(sqrt_double2{x, 0.0})[0]; }
+inline float sqrt_instruction(float x) noexcept { return __builtin_ia32_sqrtss(sqrt_float4{x, 0.0f, 0.0f, 0.0f})[0]; }
+#elif defined(__aarch64__)
+template<class F> inline constexpr bool has_sqrt_instruction = true;
+inline double sqrt_instruction(double x) noexcept {
+  double r;
+  __asm__("fsqrt %d0, %d1" : "=w"(r) : "w"(x));
+  return r;
+}
+inline float sqrt_instruction(float x) noexcept {
+  float r;
+  __asm__("fsqrt %s0, %s1" : "=w"(r) : "w"(x));
+  return r;
+}
+#elif defined(__ARM_FP) && (__ARM_FP & 4)
+template<class F> inline constexpr bool has_sqrt_instruction = sizeof(F) == 4 || (__ARM_FP & 8) != 0;
+inline double sqrt_instruction(double x) noexcept {
+#if (__ARM_FP & 8)
+  double r;
+  __asm__("vsqrt.f64 %P0, %P1" : "=w"(r) : "w"(x));
+  return r;
+#else
+  return sqrt_newton(x);  // a single-precision FPU
+#endif
+}
+inline float sqrt_instruction(float x) noexcept {
+  float r;
+  __asm__("vsqrt.f32 %0, %1" : "=t"(r) : "t"(x));
+  return r;
+}
+#else
+template<class F> inline constexpr bool has_sqrt_instruction = false;
+inline double sqrt_instruction(double x) noexcept { return sqrt_newton(x); }
+inline float sqrt_instruction(float x) noexcept { return float(sqrt_newton(double(x))); }
+#endif
+
+/** √x for finite x >= 0, correctly rounded, without tests at run time (for callers that know
+ *  the range). */
+constexpr double sqrt_of_positive(double x) noexcept {
+  if constexpr (has_sqrt_instruction<double>) {
+    if (!std::is_constant_evaluated()) return sqrt_instruction(x);
+  }
+  return x == 0.0 ? x : sqrt_newton(x);
+}
+
+// At run time, the instruction's root where x > 0 (+inf included) and sqrt_special(x) elsewhere.
+// Clang: chosen in the bits, without a branch, so that a loop vectorizes (a select of floating
+// values would let Clang keep the instruction's NaN for x < 0, whose sign differs from
+// sqrt_special's); GCC, which does not vectorize it at -O2, is faster with the branch.
+template<class F> inline F sqrt_at_run_time(F x) noexcept {
+#if defined(__clang__)
+  const bits_t<F> root = to_bits(sqrt_instruction(x)), positive = bits_t<F>(0) - bits_t<F>(x > F(0)),
+                  negative = bits_t<F>(0) - bits_t<F>(x < F(0));
+  const bits_t<F> other = (to_bits(std::numeric_limits<F>::quiet_NaN()) & negative) | (to_bits(x) & ~negative);
+  return from_bits<F>((root & positive) | (other & ~positive));
+#else
+  if (x > F(0)) return sqrt_instruction(x);
+  return x < F(0) ? std::numeric_limits<F>::quiet_NaN() : x;
+#endif
+}
 }  // namespace detail
 
 /** √x, correctly rounded; `sqrt(-0.0)` is −0, `sqrt(x < 0)` is NaN, as in C, without errno. */
 constexpr double sqrt(double x) noexcept {
-  if (!(x > 0.0) || detail::is_inf(x)) return detail::sqrt_special(x);
-  if (!std::is_constant_evaluated()) {
-#if defined(__x86_64__) && defined(__SSE2__)
-    double r;
-    __asm__("sqrtsd %1, %0" : "=x"(r) : "x"(x));
-    return r;
-#elif defined(__aarch64__)
-    double r;
-    __asm__("fsqrt %d0, %d1" : "=w"(r) : "w"(x));
-    return r;
-#elif defined(__ARM_FP) && (__ARM_FP & 8)
-    double r;
-    __asm__("vsqrt.f64 %P0, %P1" : "=w"(r) : "w"(x));
-    return r;
-#endif
+  if constexpr (detail::has_sqrt_instruction<double>) {
+    if (!std::is_constant_evaluated()) return detail::sqrt_at_run_time(x);
   }
+  if (!(x > 0.0) || detail::is_inf(x)) return detail::sqrt_special(x);
   return detail::sqrt_newton(x);
 }
 
 /** √x, correctly rounded (√ in double is, and rounding it to float is exact-enough: 53 ≥ 2·24 + 2). */
 constexpr float sqrt(float x) noexcept {
-  if (!(x > 0.0f) || detail::is_inf(x)) return detail::sqrt_special(x);
-  if (!std::is_constant_evaluated()) {
-#if defined(__x86_64__) && defined(__SSE2__)
-    float r;
-    __asm__("sqrtss %1, %0" : "=x"(r) : "x"(x));
-    return r;
-#elif defined(__aarch64__)
-    float r;
-    __asm__("fsqrt %s0, %s1" : "=w"(r) : "w"(x));
-    return r;
-#elif defined(__ARM_FP) && (__ARM_FP & 4)
-    float r;
-    __asm__("vsqrt.f32 %0, %1" : "=t"(r) : "t"(x));
-    return r;
-#endif
+  if constexpr (detail::has_sqrt_instruction<float>) {
+    if (!std::is_constant_evaluated()) return detail::sqrt_at_run_time(x);
   }
+  if (!(x > 0.0f) || detail::is_inf(x)) return detail::sqrt_special(x);
   return float(detail::sqrt_newton(double(x)));
 }
 

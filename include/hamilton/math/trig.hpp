@@ -62,10 +62,11 @@ constexpr double cos_kernel(double x, double y) noexcept {
 }
 
 /** tan(x + y), or −1/tan(x + y) when `cotangent`: x + t0·x³ + x^5·t(x²) (odd and even powers of
- *  x^4 summed apart, as fdlibm), with x³ = h³ + (x³ − h³) for h the top 17 bits of x, so that the
- *  large term t0·h³ is rounded once and added to x exactly (fast_two_sum). For |x| > 0.6744,
- *  tan(π/4 − d) = 1 − 2·(tan d − tan²d/(1 + tan d)) with d = π/4 − |x| (fdlibm's method); the
- *  cotangent −1/w is refined by the exact residual 1 + a·w (Dekker product). */
+ *  x^4 summed apart, as fdlibm, each by Estrin's scheme), with x³ = h³ + (x³ − h³) for h the top
+ *  17 bits of x, so that the large term t0·h³ is rounded once and added to x exactly
+ *  (fast_two_sum). For |x| > 0.6744, tan(π/4 − d) = 1 − 2·(tan d − tan²d/(1 + tan d)) with
+ *  d = π/4 − |x| (fdlibm's method); the cotangent −1/w is refined by the exact residual 1 + a·w
+ *  (Dekker product). */
 constexpr double tan_kernel(double x, double y, bool cotangent) noexcept {
   constexpr double pio4_hi = 0x1.921fb54442d18p-1, pio4_lo = 0x1.1a62633145c07p-55;
   const bool near_pio4 = abs(x) >= 0x1.59428p-1, negative = sign_bit(x);
@@ -75,8 +76,11 @@ constexpr double tan_kernel(double x, double y, bool cotangent) noexcept {
     y = d.lo;
   }
   const double z = x * x, w = z * z, v = z * x;
-  const double odd = t1 + w * (t3 + w * (t5 + w * (t7 + w * (t9 + w * t11))));
-  const double even = z * (t2 + w * (t4 + w * (t6 + w * (t8 + w * (t10 + w * t12)))));
+  // Horner's scheme for the two leading terms, Estrin's below them: a shorter dependency chain
+  // with the rounding of the leading terms as in fdlibm's order
+  const double w2 = w * w;
+  const double odd = t1 + w * (t3 + w * ((t5 + w * t7) + w2 * (t9 + w * t11)));
+  const double even = z * (t2 + w * (t4 + w * ((t6 + w * t8) + w2 * (t10 + w * t12))));
   const double c = 0x1p36 * x + x, h = c - (c - x), h3 = h * h * h;  // h: 17 bits, so h³ is exact
   const two_term<double> lead = fast_two_sum(x, t0 * h3);
   const double rest = lead.lo + ((y + z * (v * (odd + even) + y)) + t0 * ((x - h) * (z + h * (x + h))));
@@ -103,15 +107,6 @@ inline constexpr double fs0 = -0x1.5555554c70e6fp-3, fs1 = 0x1.11110869b6af5p-7,
 inline constexpr double fc0 = -0x1.ffffffffe9880p-2, fc1 = 0x1.55555545c374ep-5, fc2 = -0x1.6c16b347a1b7cp-10,
                         fc3 = 0x1.a00eb91978f45p-16, fc4 = -0x1.23c963394660fp-22;
 
-constexpr double sin_kernel_float(double x) noexcept {
-  const double z = x * x, w = z * z;
-  return x + x * z * ((fs0 + z * fs1) + w * (fs2 + z * fs3));
-}
-constexpr double cos_kernel_float(double x) noexcept {
-  const double z = x * x, w = z * z;
-  return 1.0 + z * ((fc0 + z * fc1) + w * ((fc2 + z * fc3) + w * fc4));
-}
-
 // Quadrants ------------------------------------------------------------------------------------
 
 /** The sign bit of sin(r + q·π/2) relative to the kernel's ±sin r or ±cos r (q odd: cos r). */
@@ -135,28 +130,54 @@ template<class F> constexpr F not_finite(F x) noexcept {
 constexpr double flip_sign(double v, std::uint64_t sign) noexcept { return from_bits<double>(to_bits(v) ^ sign); }
 constexpr float flip_sign(float v, std::uint32_t sign) noexcept { return from_bits<float>(to_bits(v) ^ sign); }
 
-// Below these |x| < π/4 needs no reduction (n would be 0): the kernels take x as it is.
+// Below this |x| < π/4 needs no reduction (n would be 0): the kernels take x as it is.
 inline constexpr double pio4_below = 0x1.921fb54442d18p-1;
-inline constexpr double pio4_below_float = 0x1.921fb4p-1;
 
 constexpr reduced_angle reduce(double ax) noexcept {  // finite ax >= 0
   return ax < medium_limit ? reduce_medium(ax) : reduce_huge(ax);
 }
 
-/** x − n·π/2 for a finite float x >= short_limit_float, in double; n mod 4 in `quadrant`. */
-constexpr double reduce_for_float_long(double ax, std::uint32_t& quadrant) noexcept {
-  if (ax < medium_limit_float) return reduce_float(ax, quadrant);
-  const reduced_angle r = reduce_huge(ax);
-  quadrant = r.quadrant;
-  return r.hi + r.lo;
+// sin(r + q·π/2) for q = 0, 1, 2, 3 is sin r, cos r, −sin r, −cos r: with b = k1·r + k2 (r, 1, −r
+// or −1, exactly), b + (b·z)·P(z), z = r², with P the sine's or the cosine's polynomial: one
+// polynomial, no branch, the same bits as each kernel alone, except for r = −0, where the sum is
+// +0 (the callers give sin(−0) = −0 themselves).
+struct float_quadrant_kernel { double k1, k2, p0, p1, p2, p3, p4, padding; };  // 64 bytes: a shift indexes
+inline constexpr float_quadrant_kernel float_quadrant_kernels[4] = {
+    {1.0, 0.0, fs0, fs1, fs2, fs3, 0.0, 0.0}, {0.0, 1.0, fc0, fc1, fc2, fc3, fc4, 0.0},
+    {-1.0, 0.0, fs0, fs1, fs2, fs3, 0.0, 0.0}, {0.0, -1.0, fc0, fc1, fc2, fc3, fc4, 0.0}};
+
+/** sin(r + q·π/2) of the reduced float argument (cos x is q + 1). */
+constexpr double sin_float_placed(double r, std::uint32_t q) noexcept {
+  const float_quadrant_kernel& k = float_quadrant_kernels[q & 3u];
+  const double z = r * r, w = z * z, b = r * k.k1 + k.k2;
+  return b + b * z * ((k.p0 + z * k.p1) + w * ((k.p2 + z * k.p3) + w * k.p4));
 }
 
-/** x − n·π/2 for a finite float x >= 0, in double; the common case inline, the rest apart. */
-constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {
-  if (!(ax < short_limit_float)) return reduce_for_float_long(ax, quadrant);
-  const double t = ax * two_over_pi + rounding_shifter, n = t - rounding_shifter;
-  quadrant = std::uint32_t(to_bits(t)) & 3u;
-  return (ax - n * pio2_short_1) - n * pio2_short_2;
+// The float functions off their common case |x| < 1.5·2^16, out of line so that the common case
+// inlines small: ±inf and NaN, Cody–Waite with three constants below 2^28, Payne–Hanek above.
+constexpr reduced_float reduce_float_long(float x) noexcept {  // finite |x| >= short_limit_float
+  const double d = double(x);
+  return abs(d) < medium_limit_float ? reduce_float_medium(d) : reduce_float_huge(x);
+}
+[[gnu::noinline]] constexpr float sin_float_long(float x) noexcept {
+  if (!is_finite(x)) return not_finite(x);
+  const reduced_float r = reduce_float_long(x);
+  return float(sin_float_placed(r.r, r.quadrant));
+}
+[[gnu::noinline]] constexpr float cos_float_long(float x) noexcept {
+  if (!is_finite(x)) return not_finite(x);
+  const reduced_float r = reduce_float_long(x);
+  return float(sin_float_placed(r.r, r.quadrant + 1u));
+}
+[[gnu::noinline]] constexpr sincos_result<float> sincos_float_long(float x) noexcept {
+  if (!is_finite(x)) return {not_finite(x), not_finite(x)};
+  const reduced_float r = reduce_float_long(x);
+  return {float(sin_float_placed(r.r, r.quadrant)), float(sin_float_placed(r.r, r.quadrant + 1u))};
+}
+[[gnu::noinline]] constexpr float tan_float_long(float x) noexcept {
+  if (!is_finite(x)) return not_finite(x);
+  const reduced_float r = reduce_float_long(x);
+  return float(sin_float_placed(r.r, r.quadrant) / sin_float_placed(r.r, r.quadrant + 1u));
 }
 
 }  // namespace detail
@@ -167,7 +188,7 @@ constexpr double reduce_for_float(double ax, std::uint32_t& quadrant) noexcept {
  *  x = n·π/2 + r (Cody–Waite, or Payne–Hanek for |x| >= 2^20·π/2), r as a double-double; minimax
  *  kernels for sin r and cos r (fdlibm's coefficients, the large term added exactly), placed by
  *  n mod 4. sincos(±0) = {±0, 1}; ±inf and NaN give NaN. Example: `auto [s, c] = sincos(0.5);` */
-constexpr sincos_result<double> sincos(double x) noexcept {
+[[gnu::always_inline]] constexpr sincos_result<double> sincos(double x) noexcept {
   const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
   const double ax = detail::abs(x);
   if (ax < detail::pio4_below) return {detail::flip_sign(detail::sin_kernel(ax, 0.0), sign), detail::cos_kernel(ax, 0.0)};
@@ -178,7 +199,7 @@ constexpr sincos_result<double> sincos(double x) noexcept {
 
 /** sin x, within 1 ulp, the same bits as sincos(x).sin but with one kernel. sin(±0) = ±0,
  *  sin(±inf) = NaN. Example: `sin(1.0)`. */
-constexpr double sin(double x) noexcept {
+[[gnu::always_inline]] constexpr double sin(double x) noexcept {
   const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
   const double ax = detail::abs(x);
   if (ax < detail::pio4_below) return detail::flip_sign(detail::sin_kernel(ax, 0.0), sign);
@@ -190,7 +211,7 @@ constexpr double sin(double x) noexcept {
 
 /** cos x, within 1 ulp, the same bits as sincos(x).cos: sin(r + (n + 1)·π/2). cos(±0) = 1,
  *  cos(±inf) = NaN. Example: `cos(1.0)`. */
-constexpr double cos(double x) noexcept {
+[[gnu::always_inline]] constexpr double cos(double x) noexcept {
   const double ax = detail::abs(x);
   if (ax < detail::pio4_below) return detail::cos_kernel(ax, 0.0);
   if (!detail::is_finite(x)) return detail::not_finite(x);
@@ -202,7 +223,7 @@ constexpr double cos(double x) noexcept {
 /** tan x, within 1 ulp: x = n·π/2 + r as for sincos, then tan r (n even) or −1/tan r (n odd) by
  *  a kernel with fdlibm's coefficients, finite near odd multiples of π/2. tan(±0) = ±0,
  *  tan(±inf) = NaN. Example: `tan(1.0)`. */
-constexpr double tan(double x) noexcept {
+[[gnu::always_inline]] constexpr double tan(double x) noexcept {
   const std::uint64_t sign = detail::to_bits(x) & detail::sign_mask<double>;
   if (detail::abs(x) < detail::pio4_below) return detail::flip_sign(detail::tan_kernel(detail::abs(x), 0.0, false), sign);
   if (!detail::is_finite(x)) return detail::not_finite(x);
@@ -211,58 +232,45 @@ constexpr double tan(double x) noexcept {
 }
 
 // float ----------------------------------------------------------------------------------------
+// The common case |x| < 1.5·2^16, in comparisons (false for NaN; constant evaluation refuses
+// arithmetic on a NaN), inline; the rest out of line.
 
 /** sin x and cos x of a float, the same bits as sin(x) and cos(x): reduced in double (Cody–Waite
  *  below 2^28, else Payne–Hanek), minimax polynomials of degree 9 and 10 in double, rounded once.
  *  sincos(±0) = {±0, 1}; ±inf and NaN give NaN. */
-constexpr sincos_result<float> sincos(float x) noexcept {
-  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
-  const double ax = double(detail::abs(x));
-  if (ax < detail::pio4_below_float)
-    return {detail::flip_sign(float(detail::sin_kernel_float(ax)), sign), float(detail::cos_kernel_float(ax))};
-  if (!detail::is_finite(x)) return {detail::not_finite(x), detail::not_finite(x)};
-  std::uint32_t q = 0;
-  const double r = detail::reduce_for_float(ax, q);
-  const sincos_result<double> v = detail::place_in_quadrant(detail::sin_kernel_float(r), detail::cos_kernel_float(r), q, 0);
-  return {detail::flip_sign(float(v.sin), sign), float(v.cos)};
+[[gnu::always_inline]] constexpr sincos_result<float> sincos(float x) noexcept {
+  const double d = double(x);
+  if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::sincos_float_long(x);
+  const detail::reduced_float r = detail::reduce_float_short(d);
+  const float s = float(detail::sin_float_placed(r.r, r.quadrant));
+  return {x == 0.0f ? x : s, float(detail::sin_float_placed(r.r, r.quadrant + 1u))};
 }
 
 /** sin x of a float, within 1 ulp, the same bits as sincos(x).sin. sin(±0) = ±0, sin(±inf) = NaN. */
-constexpr float sin(float x) noexcept {
-  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
-  const double ax = double(detail::abs(x));
-  if (ax < detail::pio4_below_float) return detail::flip_sign(float(detail::sin_kernel_float(ax)), sign);
-  if (!detail::is_finite(x)) return detail::not_finite(x);
-  std::uint32_t q = 0;
-  const double r = detail::reduce_for_float(ax, q);
-  const double v = (q & 1u) != 0 ? detail::cos_kernel_float(r) : detail::sin_kernel_float(r);
-  return detail::flip_sign(float(v), detail::quadrant_sign<std::uint32_t>(q) ^ sign);
+[[gnu::always_inline]] constexpr float sin(float x) noexcept {
+  const double d = double(x);
+  if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::sin_float_long(x);
+  const detail::reduced_float r = detail::reduce_float_short(d);
+  const float s = float(detail::sin_float_placed(r.r, r.quadrant));
+  return x == 0.0f ? x : s;  // sin(−0) = −0, which the kernel makes +0
 }
 
 /** cos x of a float, within 1 ulp, the same bits as sincos(x).cos. cos(±0) = 1, cos(±inf) = NaN. */
-constexpr float cos(float x) noexcept {
-  const double ax = double(detail::abs(x));
-  if (ax < detail::pio4_below_float) return float(detail::cos_kernel_float(ax));
-  if (!detail::is_finite(x)) return detail::not_finite(x);
-  std::uint32_t q = 0;
-  const double r = detail::reduce_for_float(ax, q);
-  const double v = (q & 1u) != 0 ? detail::sin_kernel_float(r) : detail::cos_kernel_float(r);
-  return detail::flip_sign(float(v), detail::quadrant_sign<std::uint32_t>(q + 1u));
+[[gnu::always_inline]] constexpr float cos(float x) noexcept {
+  const double d = double(x);
+  if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::cos_float_long(x);
+  const detail::reduced_float r = detail::reduce_float_short(d);
+  return float(detail::sin_float_placed(r.r, r.quadrant + 1u));
 }
 
-/** tan x of a float, within 1 ulp: sin r / cos r (n even) or −cos r / sin r (n odd) in double
- *  with the float kernels, rounded once. tan(±0) = ±0, tan(±inf) = NaN. */
-constexpr float tan(float x) noexcept {
-  const std::uint32_t sign = detail::to_bits(x) & detail::sign_mask<float>;
-  const double ax = double(detail::abs(x));
-  if (ax < detail::pio4_below_float)
-    return detail::flip_sign(float(detail::sin_kernel_float(ax) / detail::cos_kernel_float(ax)), sign);
-  if (!detail::is_finite(x)) return detail::not_finite(x);
-  std::uint32_t q = 0;
-  const double r = detail::reduce_for_float(ax, q);
-  const double s = detail::sin_kernel_float(r), c = detail::cos_kernel_float(r);
-  const double t = (q & 1u) != 0 ? -c / s : s / c;
-  return detail::flip_sign(float(t), sign);
+/** tan x of a float, within 1 ulp: sin x / cos x in double with the float kernels (sin r / cos r,
+ *  or −cos r / sin r for n odd), one division, rounded once. tan(±0) = ±0, tan(±inf) = NaN. */
+[[gnu::always_inline]] constexpr float tan(float x) noexcept {
+  const double d = double(x);
+  if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::tan_float_long(x);
+  const detail::reduced_float r = detail::reduce_float_short(d);
+  const float t = float(detail::sin_float_placed(r.r, r.quadrant) / detail::sin_float_placed(r.r, r.quadrant + 1u));
+  return x == 0.0f ? x : t;
 }
 
 }  // namespace hamilton::math
