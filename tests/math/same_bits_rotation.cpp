@@ -1,6 +1,7 @@
 // tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
 // compile time and at run time: rotation matrices from an axis and an angle (the first 360
-// entries one degree apart), quaternion and complex products, rotate, slerp, normalize
+// entries one degree apart), quaternion and complex products, rotate, slerp, normalize,
+// to_axis_angle
 // (1024-entry constexpr tables against the same calls on opaque inputs).
 #include "same_bits.hpp"
 
@@ -143,6 +144,24 @@ template<class F> struct normalize_case {
   static constexpr std::array<F, table_size> b{};
   static constexpr quaternion<F> f(const quaternion<F>& q, F) { return normalize(q); }
 };
+// to_axis_angle of unit quaternions, with the identity, its negative, the half turns and
+// signed zeros among them (the two forms of the quotient meet at φ = π/4: some w = ±|v|)
+template<class F> constexpr std::array<quaternion<F>, table_size> axis_angle_inputs(std::uint64_t seed) {
+  std::array<quaternion<F>, table_size> v = unit_quaternions<F>(seed);
+  v[0] = {F(1), F(0), F(0), F(0)};
+  v[1] = {F(-1), F(0), F(0), F(0)};
+  v[2] = {F(0), F(0), F(1), F(0)};
+  v[3] = {F(-0.0), F(0), F(0), F(1)};
+  v[4] = {F(1), F(-0.0), F(0), F(0)};
+  for (std::size_t i = 5; i < 16; ++i) v[i] = normalize(quaternion<F>{F(i % 2 ? 1 : -1), F(1), F(0), F(0)} * F(i));
+  return v;
+}
+template<class F> struct axis_angle_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = axis_angle_inputs<F>(57);
+  static constexpr std::array<F, table_size> b{};
+  static constexpr hamilton::axis_angle<F> f(const quaternion<F>& q, F) { return to_axis_angle(q); }
+};
 }  // namespace
 
 TEST_CASE("rotation table double: to_matrix(from_axis_angle(axis, angle)) at compile time equals run time bit for bit") {
@@ -198,4 +217,10 @@ TEST_CASE("normalize double: the compile-time table equals the run-time calls bi
 }
 TEST_CASE("normalize float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<normalize_case<float>>() == 0);
+}
+TEST_CASE("to_axis_angle double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<axis_angle_case<double>>() == 0);
+}
+TEST_CASE("to_axis_angle float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<axis_angle_case<float>>() == 0);
 }

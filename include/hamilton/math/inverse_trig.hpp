@@ -17,6 +17,21 @@ inline constexpr double pi_hi = 0x1.921fb54442d18p+1, pi_lo = 0x1.1a62633145c07p
 inline constexpr double half_pi_hi = 0x1.921fb54442d18p+0, half_pi_lo = 0x1.1a62633145c07p-54;
 inline constexpr double quarter_pi_hi = 0x1.921fb54442d18p-1;
 
+// atan(u) ≈ u − u·P(u²) for |u| ≤ 7/16: fdlibm's odd degree-23 polynomial (see atan_parts),
+// P(z) by Estrin's scheme.
+constexpr double atan_polynomial(double z) noexcept {
+  const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double c01 = 0x1.555555555550dp-2 + z * -0x1.999999998ebc4p-3;
+  const double c23 = 0x1.24924920083ffp-3 + z * -0x1.c71c6fe231671p-4;
+  const double c45 = 0x1.745cdc54c206ep-4 + z * -0x1.3b0f2af749a6dp-4;
+  const double c67 = 0x1.10d66a0d03d51p-4 + z * -0x1.dde2d52defd9ap-5;
+  const double c89 = 0x1.97b4b24760debp-5 + z * -0x1.2b4442c6a6c2fp-5;
+  const double c10 = 0x1.0ad3ae322da11p-6;
+  return z * (((c01 + z2 * c23) + z4 * (c45 + z2 * c67)) + z8 * (c89 + z2 * c10));
+}
+// atan(u) for |u| ≤ 7/16, u − u·P(u²), within an ulp (to_axis_angle's reduced argument).
+constexpr double atan_reduced(double u) noexcept { return u - u * atan_polynomial(u * u); }
+
 // atan(t) for finite t ≥ 0 as hi + lo, |lo| ≤ ulp(hi), plus `correction` (an error of t times
 // atan'(t), which atan2 uses for the rounding of y/x). Method and coefficients from fdlibm's
 // s_atan.c (Sun Microsystems, 1993): t is reduced by atan(t) = atan(c) + atan((t − c)/(1 + ct))
@@ -30,14 +45,7 @@ constexpr two_term<double> atan_parts(double t, double correction) noexcept {
   else if (t < 1.1875) u = (t - 1.0) / (t + 1.0), hi = quarter_pi_hi, lo = 0x1.1a62633145c07p-55;
   else if (t < 2.4375) u = (t - 1.5) / (1.0 + 1.5 * t), hi = 0x1.f730bd281f69bp-1, lo = 0x1.007887af0cbbdp-56;
   else u = -1.0 / t, hi = half_pi_hi, lo = half_pi_lo;
-  const double z = u * u, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
-  const double c01 = 0x1.555555555550dp-2 + z * -0x1.999999998ebc4p-3;
-  const double c23 = 0x1.24924920083ffp-3 + z * -0x1.c71c6fe231671p-4;
-  const double c45 = 0x1.745cdc54c206ep-4 + z * -0x1.3b0f2af749a6dp-4;
-  const double c67 = 0x1.10d66a0d03d51p-4 + z * -0x1.dde2d52defd9ap-5;
-  const double c89 = 0x1.97b4b24760debp-5 + z * -0x1.2b4442c6a6c2fp-5;
-  const double c10 = 0x1.0ad3ae322da11p-6;
-  const double p = z * (((c01 + z2 * c23) + z4 * (c45 + z2 * c67)) + z8 * (c89 + z2 * c10));
+  const double p = atan_polynomial(u * u);
   const double tail = (u * p - lo) - correction;
   const two_term<double> h = fast_two_sum(hi, u);  // |u| < 0.45 hi, or hi = 0
   return {h.hi, h.lo - tail};
