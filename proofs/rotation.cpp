@@ -75,6 +75,15 @@ static_assert(for_all_units([](qr p, qr) {
                 return true;
               }),
               "rotation preserves length exactly and equals the sandwich");
+static_assert(for_all_units([](qr p, qr) {
+                std::array<vr, 4> out{}, in_place = vectors;
+                rotate(p, vectors, out);
+                rotate(p, in_place, in_place);
+                for (std::size_t i = 0; i < vectors.size(); ++i)
+                  if (!(out[i] == rotate(p, vectors[i]) && in_place[i] == out[i])) return false;
+                return true;
+              }),
+              "the batch rotate(q, in, out) is the rotations one at a time, also in place");
 
 // Any non-zero quaternion, over a field
 static_assert(sandwich_matrix(g) == to_matrix_exact(g) * squared_norm(g), "q v q̄ is |q|² times the rotation");

@@ -16,10 +16,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <mpfr.h>
 
@@ -385,6 +387,23 @@ template<class F> void rotate_from_axis_angle_matches_eigen() {
   RC_ASSERT(error <= 46 * eps<F> * norm_ld(v) + underflow_slack<F>);
 }
 
+// The batch rotate(q, in, out) against its definition, the oracle rotate(q, in[i]) one at a
+// time: the same bits (the batch loop may be vectorized; each lane does the same IEEE
+// operations), also in place (in and out the same vectors).
+template<class F> void batch_rotate_is_elementwise() {
+  const quaternion<F> q = *unit_quaternion<F>();
+  const std::vector<vec3<F>> in = *rc::gen::container<std::vector<vec3<F>>>(scaled_vec3<F>(max_exponent<F>));
+  std::vector<vec3<F>> out(in.size()), in_place = in;
+  rotate(q, in, out);
+  rotate(q, in_place, in_place);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const vec3<F> one = rotate(q, in[i]);
+    RC_LOG() << "q " << q << ", v " << in[i] << "\none at a time: " << one << "\nbatch:        " << out[i] << '\n';
+    RC_ASSERT(std::memcmp(&out[i], &one, sizeof one) == 0);
+    RC_ASSERT(std::memcmp(&in_place[i], &one, sizeof one) == 0);
+  }
+}
+
 // Against MPFR -------------------------------------------------------------------------------
 
 // rotate(q, v) against the exact rotation R v by the rotation q represents (q/|q|), for q unit as
@@ -662,6 +681,8 @@ HAMILTON_ROTATION_PROPERTY("slerp(p, q, t) == Eigen p.slerp(t, q) within 30 eps,
                            slerp_matches_eigen)
 HAMILTON_ROTATION_PROPERTY("rotate(from_axis_angle(axis, θ), v) == Eigen AngleAxis(θ, axis.normalized()) * v within 46 eps |v|",
                            rotate_from_axis_angle_matches_eigen)
+HAMILTON_ROTATION_PROPERTY("rotate(q, in, out) == rotate(q, in[i]) for every i, bit for bit, also in place",
+                           batch_rotate_is_elementwise)
 HAMILTON_ROTATION_PROPERTY("rotate(unit q, v) == exact rotation by q/|q| (MPFR) within 10 eps |v| + |(|q|^2 - 1)(Rv - v)|",
                            rotate_matches_mpfr)
 HAMILTON_ROTATION_PROPERTY("normalize(q) == exact q/|q| (MPFR) within 4 ulps, |q| from 2^-1000 to 2^1000", normalize_matches_mpfr)

@@ -48,6 +48,9 @@ template<class T> struct kernels {
   static void rotate_many(Q q, const V* v, V* r, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::rotate(q, v[i]);
   }
+  static void rotate_batch(Q q, const V* v, V* r, std::size_t n) {
+    hamilton::rotate(q, std::span<const V>(v, n), std::span<V>(r, n));
+  }
   static void to_matrix(const Q* q, M* r, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::to_matrix(q[i]);
   }

@@ -39,6 +39,7 @@ const char* label(op o) {
     case op::product8: return "product of 8";
     case op::rotate: return "rotate";
     case op::rotate_many: return "rotate 1024 vectors";
+    case op::rotate_batch: return "rotate 1024 vectors (batch)";
     case op::to_matrix: return "to_matrix";
     case op::normalize: return "normalize";
     case op::inverse: return "inverse";
@@ -57,6 +58,7 @@ const char* short_name(op o) {
     case op::product8: return "product8";
     case op::rotate: return "rotate";
     case op::rotate_many: return "rotate_many";
+    case op::rotate_batch: return "rotate_batch";
     case op::to_matrix: return "to_matrix";
     case op::normalize: return "normalize";
     case op::inverse: return "inverse";
@@ -72,7 +74,8 @@ const char* short_name(op o) {
 int width(op o) {
   switch (o) {
     case op::rotate:
-    case op::rotate_many: return 3;
+    case op::rotate_many:
+    case op::rotate_batch: return 3;
     case op::to_matrix: return 9;
     default: return 4;
   }
@@ -207,7 +210,7 @@ template<class T> bool glm_angle_defect_applies(const suites<T>& s, op o, int l,
 // Runs each library's kernel of o once and compares its outputs with the reference's.
 template<class T> check_row check(suites<T>& s, op o) {
   // The reference of the unit-axis form is that of from_axis_angle: the axes are unit.
-  const op ref_op = o == op::from_unit_axis_angle ? op::from_axis_angle : o;
+  const op ref_op = o == op::from_unit_axis_angle ? op::from_axis_angle : o == op::rotate_batch ? op::rotate_many : o;
   s.reference->run(ref_op);
   const std::vector<long double> ref = s.reference->result(ref_op);
   const std::size_t w = std::size_t(width(o));
@@ -308,10 +311,12 @@ using hamilton_bench::collecting_reporter;
 using hamilton_bench::median;
 
 void print_table(const collecting_reporter& reporter, const std::string& table_out) {
-  // The median of a benchmark, or NaN where it was not run. The unit-axis row has hamilton's
-  // own kernel; the peers' are those of from_axis_angle, whose axes are unit too.
+  // The median of a benchmark, or NaN where it was not run. The unit-axis and batch rows have
+  // hamilton's own kernel; the peers' are those of from_axis_angle (whose axes are unit too) and
+  // of rotate_many.
   auto ns = [&](op o, const char* type, int l) {
     if (o == op::from_unit_axis_angle && l != hamilton_lib) o = op::from_axis_angle;
+    if (o == op::rotate_batch && l != hamilton_lib) o = op::rotate_many;
     const auto it = reporter.ns_per_element.find(bench_name(o, type, l));
     return it == reporter.ns_per_element.end() ? std::nan("") : median(it->second);
   };
@@ -362,6 +367,8 @@ void print_table(const collecting_reporter& reporter, const std::string& table_o
       "- nlerp: neither Eigen nor GLM has one: the blend on the shorter arc from their dot, arithmetic (GLM:\n"
       "  glm::lerp) and normalize.\n"
       "- rotate: Eigen and GLM q * v; Boost has no vector type, no matrix, no interpolation or axis-angle form.\n"
+      "  The batch row is hamilton's rotate(q, in, out) over the 1024 vectors; its peer columns repeat\n"
+      "  the row above (the peers have no batch form: a loop of q * v).\n"
       "Contracts are not the same: the peers' are weaker, hamilton's must not be slower for it.\n"
       "- from_axis_angle: Eigen's AngleAxis, glm::angleAxis and naive take the axis as unit on trust;\n"
       "  hamilton's normalizes it (huge and subnormal axes too). The unit-axis row is hamilton's\n"

@@ -22,6 +22,7 @@ enum class op {
   product8,              // q_i q_{i+1} ... q_{i+7}
   rotate,                // q_i rotating v_i
   rotate_many,           // one q rotating v_0 ... v_1023 (ns a vector)
+  rotate_batch,          // the same, hamilton's batch form rotate(q, in, out)
   to_matrix,             // the rotation matrix of q_i
   normalize,             // a_i / |a_i|, non-unit a_i
   inverse,               // a_i^-1
@@ -33,6 +34,7 @@ enum class op {
   to_axis_angle,         // the axis and angle of q_i
 };
 inline constexpr op all_ops[] = {op::product,   op::product8,    op::rotate,          op::rotate_many,
+                                 op::rotate_batch,
                                  op::to_matrix, op::normalize,   op::inverse,         op::divide,
                                  op::slerp,     op::nlerp,       op::from_axis_angle, op::from_unit_axis_angle,
                                  op::to_axis_angle};

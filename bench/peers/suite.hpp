@@ -47,7 +47,8 @@ template<class T, class K> class native_suite final : public suite<T> {
     for (std::size_t i = 0; i < n; ++i) {
       switch (o) {
         case op::rotate:
-        case op::rotate_many: put(out, K::common(rv_[i])); break;
+        case op::rotate_many:
+        case op::rotate_batch: put(out, K::common(rv_[i])); break;
         case op::to_matrix: put(out, K::common(rm_[i])); break;
         case op::to_axis_angle:
           put(out, K::common(raxis_[i]));
@@ -87,6 +88,7 @@ template<class T, class K> class native_suite final : public suite<T> {
       PEERS_KERNEL(product8, q_.data(), rq_.data(), n)
       PEERS_KERNEL(rotate, p_.data(), v_.data(), rv_.data(), n)
       PEERS_KERNEL(rotate_many, one_, v_.data(), rv_.data(), n)
+      PEERS_KERNEL(rotate_batch, one_, v_.data(), rv_.data(), n)
       PEERS_KERNEL(to_matrix, p_.data(), rm_.data(), n)
       PEERS_KERNEL(normalize, a_.data(), rq_.data(), n)
       PEERS_KERNEL(inverse, a_.data(), rq_.data(), n)

@@ -8,6 +8,7 @@
 
 #include "concepts.hpp"
 #include "detail/norm.hpp"
+#include "detail/rotation_angle.hpp"
 #include "detail/scalar.hpp"
 #include "math/inverse_trig.hpp"
 #include "math/trig.hpp"
@@ -128,24 +129,6 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr axis_angle<T> to_axis_a
   return {{v.x * f, v.y * f, v.z * f}, angle};
 }
 
-// 2 atan2(s, w) in [0, 2π] for s = |v| ≥ 0 and r = √(s² + w²) > 0, with one division and no
-// argument reduction. With φ = atan2(s, |w|) in [0, π/2], tan(φ/2) = s/(r + |w|) (the half-angle
-// identity sin φ/(1 + cos φ)), and for φ ≥ π/4 tan((π/2 − φ)/2) = |w|/(r + s): either quotient t
-// is at most tan(π/8) < 7/16, where atan needs no reduction (steep: s² ≥ w², φ ≥ π/4 but for
-// rounding, where both quotients are within an ulp of tan(π/8)). Then 2 atan2(s, w) is, with
-// a = 4 atan(t): a or π − a for w ≥ 0, 2π − a or π + a for w < 0 (the sign bit: w = −0 gives
-// 2π, as atan2(0, −0) = π). T is double, or float computed in double (F = double) and rounded
-// once by the caller.
-template<class T> constexpr T rotation_angle(const T& s, const T& w, const T& r, bool steep) {
-  namespace fp = math::detail;
-  const T aw = fp::abs(w);
-  const T t = (steep ? aw : s) / (r + (steep ? s : aw));
-  const T a = T(4) * (std::is_same_v<T, double> ? fp::atan_reduced(t) : fp::atan_float_kernel(t));
-  const bool negative = fp::sign_bit(w);
-  const T base_hi = steep ? fp::pi_hi : negative ? T(2) * fp::pi_hi : T(0);
-  const T base_lo = steep ? fp::pi_lo : negative ? T(2) * fp::pi_lo : T(0);
-  return base_hi + (base_lo + (steep != negative ? -a : a));
-}
 }  // namespace detail
 
 /** The axis and angle of a unit quaternion: angle = 2 atan2(|v|, w) in [0, 2π], axis = v/|v|
@@ -155,7 +138,7 @@ template<class T> constexpr T rotation_angle(const T& s, const T& w, const T& r,
  *  the angle 2π, axis x); a NaN component passes the check and gives a NaN angle (with the axis
  *  x if the NaN is in the vector part).
  *  Method (float and double): the half-angle identity tan(φ/2) = sin φ/(1 + cos φ), which takes
- *  one division and no reduction of atan's argument (see detail::rotation_angle); other scalars,
+ *  one division and no reduction of atan's argument (see detail::twice_atan2); other scalars,
  *  and zero, huge, tiny, infinite or NaN quaternions: the overflow-safe |v| and atan2. */
 template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quaternion<T>& q) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_axis_angle: q is not a unit quaternion", "|q|^2",
@@ -166,7 +149,7 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
     const double s2 = detail::sum_of_squares(q.x, q.y, q.z), w2 = q.w * q.w, r2 = s2 + w2;
     if (detail::is_plain_sum(r2) && (s2 >= detail::plain_floor<double> || (q.x == 0.0 && q.y == 0.0 && q.z == 0.0))) [[likely]] {
       const double s = math::detail::sqrt_of_positive(s2);
-      const double angle = detail::rotation_angle(s, q.w, math::detail::sqrt_of_positive(r2), s2 >= w2);
+      const double angle = detail::twice_atan2<double>(s, q.w, math::detail::sqrt_of_positive(r2), s2 >= w2);
       if (!(s2 > 0.0)) return {{1.0, 0.0, 0.0}, angle};
       const double f = 1.0 / s;
       return {{q.x * f, q.y * f, q.z * f}, angle};
@@ -184,7 +167,7 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
     const double s2 = detail::sum_of_squares(x, y, z), w2 = w * w, r2 = s2 + w2;
     if (!(r2 > 0.0 && r2 <= std::numeric_limits<double>::max())) [[unlikely]] return detail::to_axis_angle_uncommon(q);
     const double s = math::detail::sqrt_of_positive(s2);
-    const float angle = float(detail::rotation_angle(s, w, math::detail::sqrt_of_positive(r2), s2 >= w2));
+    const float angle = float(detail::twice_atan2<float>(s, w, math::detail::sqrt_of_positive(r2), s2 >= w2));
     if (!(s2 > 0.0)) return {{1.0f, 0.0f, 0.0f}, angle};
     const double f = 1.0 / s;
     return {{float(x * f), float(y * f), float(z * f)}, angle};

@@ -8,6 +8,7 @@
 #include "detail/scalar.hpp"
 #include "detail/sinc.hpp"
 #include "detail/norm.hpp"
+#include "detail/rotation_angle.hpp"
 #include "math/inverse_trig.hpp"
 #include "math/sqrt.hpp"
 #include "math/trig.hpp"
@@ -58,7 +59,8 @@ template<class T> inline constexpr T slerp_common_floor = T(1) / T(65536);
  *  equal quaternions and never feeds acos a dot product rounded past 1.
  *  Computed with one sincos: with a = |p − q'|, b = |p + q'| (so sin(Ω/2) : cos(Ω/2) = a : b),
  *  sin Ω = 2ab/(a² + b²) and cos Ω = (b² − a²)/(a² + b²) exactly, so the coefficients are
- *  sin(tΩ)/sin Ω and sin((1−t)Ω)/sin Ω = cos(tΩ) − cos Ω sin(tΩ)/sin Ω; for nearly equal
+ *  sin(tΩ)/sin Ω = sin(tΩ) (a² + b²)/(2ab) and sin((1−t)Ω)/sin Ω = cos(tΩ) − cos Ω sin(tΩ)/sin Ω
+ *  = cos(tΩ) − sin(tΩ) (b² − a²)/(2ab), with one division; for nearly equal
  *  quaternions (Ω below 2⁻⁷), ratios of sin(x)/x, so that nothing cancels and there is no 0/0.
  *  Endpoints: exactly p at t = 0, and exactly q' at t = 1, where q' is q or −q, whichever is
  *  nearer p (q' = q when dot(p, q) ≥ 0; −q and q are the same rotation). A t outside [0, 1]
@@ -81,11 +83,17 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
   const T a2 = detail::plain_squared_norm(d), b2 = detail::plain_squared_norm(e);
   if (detail::slerp_common_floor<T> <= a2 && a2 < detail::plain_ceiling<T> && detail::is_plain_sum(b2)) [[likely]] {
     const T a = math::sqrt(a2), b = math::sqrt(b2), h2 = a2 + b2;
-    const T omega = T(2) * math::atan2(a, b);
-    const T sin_omega = T(T(2) * a) * b / h2, cos_omega = (b2 - a2) / h2;
+    T omega;  // 2 atan2(a, b): for double with one division (detail/rotation_angle.hpp; float's atan2 has one)
+    if constexpr (std::is_same_v<T, double>)
+      omega = detail::twice_atan2<double>(a, b, math::detail::sqrt_of_positive(h2), a2 >= b2);
+    else
+      omega = T(2) * math::atan2(a, b);
+    // sin Ω = 2ab/h2 and cos Ω = (b2 − a2)/h2: c_r = sin(tΩ) h2/(2ab), c_p = cos(tΩ) − sin(tΩ) (b2 − a2)/(2ab),
+    // with one division, computed while sincos is
+    const T k = T(1) / T(T(T(2) * a) * b);
     const math::sincos_result<T> turn = math::sincos(t * omega);
-    const T cr = turn.sin / sin_omega;
-    return p * T(turn.cos - cos_omega * cr) + r * cr;
+    const T cr = turn.sin * T(h2 * k);
+    return p * T(turn.cos - turn.sin * T(T(b2 - a2) * k)) + r * cr;
   }
   return detail::slerp_uncommon(p, r, t);
 }

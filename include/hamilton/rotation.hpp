@@ -3,6 +3,10 @@
 // Layer 7: includes quaternion.hpp and matrix.hpp. Active rotations, right-handed axes.
 #pragma once
 
+#include <cstddef>
+#include <span>
+#include <type_traits>
+
 #include "concepts.hpp"
 #include "detail/scalar.hpp"
 #include "matrix.hpp"
@@ -56,6 +60,27 @@ template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> rotate(const quaternio
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
   return detail::unchecked_rotate(q, v);
+}
+
+/** rotate(q, in[i]) into out[i] for every i (a point cloud, the vertices of a mesh): the same
+ *  bits as the calls one at a time, with q's precondition checked once. The loop stores each
+ *  component, so that compilers vectorize it (Clang 16 does not vectorize a user's loop
+ *  `out[i] = rotate(q, in[i])` over float vectors: a 12-byte struct that the x86-64 ABI returns
+ *  in two registers). in and out may be the same span (in place), else must not overlap.
+ *  Preconditions: q is unit (as for `rotate`); out.size() == in.size() (if a handler returns,
+ *  the first min of the two). */
+template<ring_scalar T>
+constexpr void rotate(const quaternion<T>& q, std::span<const vec3<std::type_identity_t<T>>> in, std::span<vec3<std::type_identity_t<T>>> out) {
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
+                         squared_norm(q));
+  HAMILTON_EXPECTS(out.size() == in.size(), "rotate: out and in differ in size");
+  const std::size_t n = in.size() < out.size() ? in.size() : out.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const vec3<T> r = detail::unchecked_rotate(q, in[i]);
+    out[i].x = r.x;
+    out[i].y = r.y;
+    out[i].z = r.z;
+  }
 }
 
 /** The rotation matrix R of a unit quaternion, `R * v == rotate(q, v)`:
