@@ -163,7 +163,7 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
     if (__builtin_is_constant_evaluated() &&
         !(-big <= q.w && q.w <= big && -big <= q.x && q.x <= big && -big <= q.y && q.y <= big && -big <= q.z && q.z <= big))
       return detail::to_axis_angle_uncommon(q);
-    const double x = q.x, y = q.y, z = q.z, w = q.w;
+    const double x = double(q.x), y = double(q.y), z = double(q.z), w = double(q.w);
     const double s2 = detail::sum_of_squares(x, y, z), w2 = w * w, r2 = s2 + w2;
     if (!(r2 > 0.0 && r2 <= std::numeric_limits<double>::max())) [[unlikely]] return detail::to_axis_angle_uncommon(q);
     const double s = math::detail::sqrt_of_positive(s2);

@@ -18,14 +18,32 @@
 #define HAMILTON_VERSION_MINOR 1
 #define HAMILTON_VERSION_PATCH 0
 
+/** The calling convention of the small operations (part of HAMILTON_INLINE), as DirectXMath's
+ *  XM_CALLCONV: Clang on x86-64 gets __regcall, which returns a vec3<float> or a
+ *  quaternion<float> one component a register. Under the System V ABI's convention they come
+ *  back packed in pairs into vector registers (12 and 16 bytes), and even inlined those pairs
+ *  stay in the caller's code as two-lane vector operations, which stop Clang's loop vectorizer:
+ *  a loop `r[i] = rotate(q[i], v[i])` over floats ran 7.6x slower than Eigen's at
+ *  -O3 -march=native, and a loop of float products 1.5x (10x for a product of 8). With it they
+ *  vectorize as the plain loop of scalars does. GCC, which needs none of it, gets nothing; nor do
+ *  other targets. It is part of the functions' types (a pointer to one is a __regcall pointer)
+ *  and their mangled names: define it as empty before the first include for the System V
+ *  convention. */
+#ifndef HAMILTON_CALLCONV
+#if defined(__clang__) && defined(__x86_64__)
+#define HAMILTON_CALLCONV __attribute__((regcall))
+#else
+#define HAMILTON_CALLCONV
+#endif
+#endif
 /** Put on the small operations (a product, a rotation, the common path of a division or a
  *  normalization), whose calls would cost more than their bodies: they inline where they are
  *  used, also where g++'s -O2 growth limits for a large translation unit would leave them as
  *  calls. Their rare cases are out of line and cold. Define it as empty before the first
- *  include to let the compiler choose. */
+ *  include to let the compiler choose (and for the System V convention, see HAMILTON_CALLCONV). */
 #ifndef HAMILTON_INLINE
 #if defined(__GNUC__) || defined(__clang__)
-#define HAMILTON_INLINE [[gnu::always_inline]]
+#define HAMILTON_INLINE [[gnu::always_inline]] HAMILTON_CALLCONV
 #else
 #define HAMILTON_INLINE
 #endif

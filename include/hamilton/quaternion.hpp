@@ -349,27 +349,79 @@ template<real_field_scalar T> HAMILTON_INLINE constexpr T norm(const quaternion<
 
 namespace detail {
 // The rare inputs of normalize: inf or NaN. NaN anywhere gives NaN; else the direction of the
-// infinite components (C's Annex G: an infinite value is a direction at infinity).
+// infinite components (C's Annex G: an infinite value is a direction at infinity), d (1/|d|).
 template<class T> constexpr quaternion<T> normalize_non_finite(const quaternion<T>& q) {
   if (has_nan(q)) return all_nan<T>();
   const quaternion<T> d = infinite_direction(q);
-  const T n = math::sqrt(squared_norm(d));
-  return {d.w / n, d.x / n, d.y / n, d.z / n};
+  const T r = T(1) / math::sqrt(squared_norm(d));
+  return {d.w * r, d.x * r, d.y * r, d.z * r};
 }
-// The uncommon inputs of normalize: s (1/|s|) for s = q 2^k, the power of two that keeps |s|
-// finite and of full precision when |q| would overflow or be subnormal; inf and NaN apart.
+// normalize's scaling outside the plain range: k puts the largest magnitude m in [1, 2) (a
+// subnormal m at 2 or above: bias + mantissa_bits; the exponent field f = 0 is also zero's), and
+// s = (q 2^⌊k/2⌋) 2^(k − ⌊k/2⌋), two factors that are each a normal power of two, exact but for
+// components 2^1000 times below m. Then |s|² is in [1, 2^110) and s (1/|s|) is q's direction.
+template<class T> constexpr int normalize_shift(int field) {
+  namespace fp = math::detail;
+  return field == 0 ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : fp::ieee<T>::bias - field;
+}
+template<class T> HAMILTON_INLINE constexpr quaternion<T> scaled_twice(const quaternion<T>& q, int k) {
+  namespace fp = math::detail;
+  const T f1 = fp::power_of_two<T>(k >> 1), f2 = fp::power_of_two<T>(k - (k >> 1));
+  return {q.w * f1 * f2, q.x * f1 * f2, q.y * f1 * f2, q.z * f1 * f2};
+}
+// The uncommon inputs of normalize: s (1/|s|) for s = q scaled as above; inf and NaN apart.
 template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> normalize_uncommon(const quaternion<T>& q) {
   const T m = largest_magnitude(q.w, q.x, q.y, q.z);
   if (!math::detail::is_finite(m)) return normalize_non_finite(q);
-  const quaternion<T> s = scaled(q, normalizing_exponent(m));
-  const T r = T(1) / norm(s);
+  const quaternion<T> s = scaled_twice(q, normalize_shift<T>(math::detail::exponent_field(m)));
+  const T r = T(1) / math::sqrt(squared_norm(s));
   return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
+#if defined(__clang__) && defined(__AVX__) && !defined(HAMILTON_NO_SIMD)
+// Clang with AVX, where it vectorizes a loop across elements (see detail/simd.hpp), but not one
+// with a branch to a call: the plain path, the scaled one and the infinite direction in one form
+// without branches, at run time (constant evaluation refuses its arithmetic on inf and NaN).
+// (GCC 12 does not vectorize this form either, "no vectype" for the bit casts, and runs it
+// slower than the branch: it keeps the branch.)
+// The same bits as normalize_uncommon, and as the plain formula in the plain range, where k = 0
+// and s = q (1 1). Integer lanes of the float's width, so that they vectorize alongside.
+inline constexpr bool normalize_branch_free = true;
+template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branches(const quaternion<T>& q) {
+  namespace fp = math::detail;
+  using B = fp::bits_t<T>;
+  using S = std::make_signed_t<B>;
+  constexpr B magnitude = ~fp::sign_mask<T>;
+  constexpr S bias = fp::ieee<T>::bias, mantissa = fp::ieee<T>::mantissa_bits;
+  const B w = fp::to_bits(q.w) & magnitude, x = fp::to_bits(q.x) & magnitude, y = fp::to_bits(q.y) & magnitude,
+          z = fp::to_bits(q.z) & magnitude;
+  // The largest magnitude's bits (a NaN's are above inf's: m is inf exactly when a component is
+  // infinite and none is NaN), its exponent field, and k as normalize_shift, 0 in the plain range
+  const B wx = w > x ? w : x, yz = y > z ? y : z, m = wx > yz ? wx : yz;
+  const S field = S(m >> mantissa);
+  const S k = is_plain_sum(squared_norm(q)) ? S(0) : field == 0 ? bias + mantissa : bias - field;
+  const S k1 = k >> 1, k2 = k - k1;
+  const T f1 = fp::from_bits<T>(B(k1 + bias) << mantissa), f2 = fp::from_bits<T>(B(k2 + bias) << mantissa);
+  // The infinite direction: ±1 for an infinite component, ±0 for a finite one
+  const B one = fp::to_bits(T(1));
+  auto direction = [&](const T& c, B a) { return fp::from_bits<T>((fp::to_bits(c) & fp::sign_mask<T>) | (a == fp::exponent_mask<T> ? one : B(0))); };
+  const bool infinite = m == fp::exponent_mask<T>;
+  const quaternion<T> s = {infinite ? direction(q.w, w) : q.w * f1 * f2, infinite ? direction(q.x, x) : q.x * f1 * f2,
+                           infinite ? direction(q.y, y) : q.y * f1 * f2, infinite ? direction(q.z, z) : q.z * f1 * f2};
+  const T r = T(1) / fp::sqrt_instruction(squared_norm(s));
+  return {s.w * r, s.x * r, s.y * r, s.z * r};
+}
+#else
+inline constexpr bool normalize_branch_free = false;
+template<class T> quaternion<T> normalize_without_branches(const quaternion<T>& q);
+#endif
 // q (1/|q|): the plain formula where |q|² is in the plain range (one test; no square root for a unit q in constant evaluation),
 // the same bits as the scaled form there; the rest apart. One division and four multiplications
 // (as GLM's), where four divisions would take half as long again on the divider, for one
 // rounding more: within 2 ulps of the exact q/|q| (tests/rotations.cpp measures it).
 template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
+  if constexpr (normalize_branch_free && is_ieee_scalar<T>) {
+    if (!__builtin_is_constant_evaluated()) return normalize_without_branches(q);
+  }
   const T n = plain_root_of(plain_squared_norm(q));
   if (n > T(0)) [[likely]] {
     const T r = T(1) / n;

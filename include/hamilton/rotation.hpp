@@ -63,10 +63,9 @@ template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> rotate(const quaternio
 }
 
 /** rotate(q, in[i]) into out[i] for every i (a point cloud, the vertices of a mesh): the same
- *  bits as the calls one at a time, with q's precondition checked once. The loop stores each
- *  component, so that compilers vectorize it (Clang 16 does not vectorize a user's loop
- *  `out[i] = rotate(q, in[i])` over float vectors: a 12-byte struct that the x86-64 ABI returns
- *  in two registers). in and out may be the same span (in place), else must not overlap.
+ *  bits as the calls one at a time, with q's precondition checked once (where checks are on),
+ *  in a loop that compilers vectorize. in and out may be the same span (in place), else must
+ *  not overlap.
  *  Preconditions: q is unit (as for `rotate`); out.size() == in.size() (if a handler returns,
  *  the first min of the two). */
 template<ring_scalar T>

@@ -112,6 +112,9 @@ template<class T> void ring(const T& a, const T& b, unsigned n, int k, std::size
   // rotations and interpolation that need no division
   keep(sandwich(p, u)); keep(sandwich_matrix(p)); keep(rotate(p, u)); keep(to_matrix(p));
   keep(lerp(p, q, a));
+  vec3<T> batch[2] = {u, u};
+  rotate(p, batch, batch);
+  keep(batch[1]);
 }
 template void ring<int>(const int&, const int&, unsigned, int, std::size_t);
 template void ring<rational>(const rational&, const rational&, unsigned, int, std::size_t);
