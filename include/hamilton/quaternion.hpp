@@ -356,11 +356,12 @@ template<class T> constexpr quaternion<T> normalize_non_finite(const quaternion<
   const T r = T(1) / math::sqrt(squared_norm(d));
   return {d.w * r, d.x * r, d.y * r, d.z * r};
 }
-// normalize's scaling outside the plain range: k puts the largest magnitude m in [1, 2) (a
-// subnormal m at 2 or above: bias + mantissa_bits; the exponent field f = 0 is also zero's), and
-// s = (q 2^⌊k/2⌋) 2^(k − ⌊k/2⌋), two factors that are each a normal power of two, exact but for
-// components 2^1000 times below m. Then |s|² is in [1, 2^110) and s (1/|s|) is q's direction.
-template<class T> constexpr int normalize_shift(int field) {
+// normalize's scaling outside the plain range: k puts the largest magnitude m
+// in [1, 2) (a subnormal m at 2 or above: bias + mantissa_bits; the exponent field f = 0 is also
+// zero's), applied as two factors 2^⌊k/2⌋ and 2^(k − ⌊k/2⌋) that are each a normal power of two:
+// s = (q 2^⌊k/2⌋) 2^(k − ⌊k/2⌋), exact but for components 2^1000 times below m. Then |s|² is in
+// [1, 2^110).
+template<class T> constexpr int unit_shift_of_field(int field) {
   namespace fp = math::detail;
   return field == 0 ? fp::ieee<T>::bias + fp::ieee<T>::mantissa_bits : fp::ieee<T>::bias - field;
 }
@@ -373,20 +374,23 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> scaled_twice(const qua
 template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> normalize_uncommon(const quaternion<T>& q) {
   const T m = largest_magnitude(q.w, q.x, q.y, q.z);
   if (!math::detail::is_finite(m)) return normalize_non_finite(q);
-  const quaternion<T> s = scaled_twice(q, normalize_shift<T>(math::detail::exponent_field(m)));
+  const quaternion<T> s = scaled_twice(q, unit_shift_of_field<T>(math::detail::exponent_field(m)));
   const T r = T(1) / math::sqrt(squared_norm(s));
   return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
 #if defined(__clang__) && defined(__AVX__) && !defined(HAMILTON_NO_SIMD)
 // Clang with AVX, where it vectorizes a loop across elements (see detail/simd.hpp), but not one
-// with a branch to a call: the plain path, the scaled one and the infinite direction in one form
+// with a branch to a call: normalize's plain path, scaled path and infinite case in one form
 // without branches, at run time (constant evaluation refuses its arithmetic on inf and NaN).
-// (GCC 12 does not vectorize this form either, "no vectype" for the bit casts, and runs it
-// slower than the branch: it keeps the branch.)
-// The same bits as normalize_uncommon, and as the plain formula in the plain range, where k = 0
-// and s = q (1 1). Integer lanes of the float's width, so that they vectorize alongside.
-inline constexpr bool normalize_branch_free = true;
-template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branches(const quaternion<T>& q) {
+// The same bits as the plain formula in the plain range (k = 0, factors 1) and as
+// normalize_uncommon outside it. (GCC 12 vectorizes neither this form, "no vectype" for its bit
+// casts, nor the square root, which keeps its errno call: it keeps the branch, which it runs
+// faster. The inverse in this form, vectorized, ran 1.4x slower than with its branch: its eight
+// more multiplications by the factors.) Integer lanes of the float's width, so that they
+// vectorize alongside.
+inline constexpr bool branch_free_forms = true;
+// q scaled as normalize_uncommon scales it (by 1 in the plain range), or the infinite direction
+template<class T> HAMILTON_INLINE inline quaternion<T> scaling_without_branches(const quaternion<T>& q) {
   namespace fp = math::detail;
   using B = fp::bits_t<T>;
   using S = std::make_signed_t<B>;
@@ -395,7 +399,7 @@ template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branche
   const B w = fp::to_bits(q.w) & magnitude, x = fp::to_bits(q.x) & magnitude, y = fp::to_bits(q.y) & magnitude,
           z = fp::to_bits(q.z) & magnitude;
   // The largest magnitude's bits (a NaN's are above inf's: m is inf exactly when a component is
-  // infinite and none is NaN), its exponent field, and k as normalize_shift, 0 in the plain range
+  // infinite and none is NaN), its exponent field, and k as unit_shift_of_field, 0 in the plain range
   const B wx = w > x ? w : x, yz = y > z ? y : z, m = wx > yz ? wx : yz;
   const S field = S(m >> mantissa);
   const S k = is_plain_sum(squared_norm(q)) ? S(0) : field == 0 ? bias + mantissa : bias - field;
@@ -405,13 +409,16 @@ template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branche
   const B one = fp::to_bits(T(1));
   auto direction = [&](const T& c, B a) { return fp::from_bits<T>((fp::to_bits(c) & fp::sign_mask<T>) | (a == fp::exponent_mask<T> ? one : B(0))); };
   const bool infinite = m == fp::exponent_mask<T>;
-  const quaternion<T> s = {infinite ? direction(q.w, w) : q.w * f1 * f2, infinite ? direction(q.x, x) : q.x * f1 * f2,
-                           infinite ? direction(q.y, y) : q.y * f1 * f2, infinite ? direction(q.z, z) : q.z * f1 * f2};
-  const T r = T(1) / fp::sqrt_instruction(squared_norm(s));
+  return {infinite ? direction(q.w, w) : q.w * f1 * f2, infinite ? direction(q.x, x) : q.x * f1 * f2,
+           infinite ? direction(q.y, y) : q.y * f1 * f2, infinite ? direction(q.z, z) : q.z * f1 * f2};
+}
+template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branches(const quaternion<T>& q) {
+  const quaternion<T> s = scaling_without_branches(q);
+  const T r = T(1) / math::detail::sqrt_instruction(squared_norm(s));
   return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
 #else
-inline constexpr bool normalize_branch_free = false;
+inline constexpr bool branch_free_forms = false;
 template<class T> quaternion<T> normalize_without_branches(const quaternion<T>& q);
 #endif
 // q (1/|q|): the plain formula where |q|² is in the plain range (one test; no square root for a unit q in constant evaluation),
@@ -419,7 +426,7 @@ template<class T> quaternion<T> normalize_without_branches(const quaternion<T>& 
 // (as GLM's), where four divisions would take half as long again on the divider, for one
 // rounding more: within 2 ulps of the exact q/|q| (tests/rotations.cpp measures it).
 template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {
-  if constexpr (normalize_branch_free && is_ieee_scalar<T>) {
+  if constexpr (branch_free_forms && is_ieee_scalar<T>) {
     if (!__builtin_is_constant_evaluated()) return normalize_without_branches(q);
   }
   const T n = plain_root_of(plain_squared_norm(q));
