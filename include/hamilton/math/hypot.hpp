@@ -16,12 +16,19 @@ namespace detail {
 // √(a² + b²) as h + correction for a ≥ b > 0 with a ≤ 2^450, b ≥ 2^-450, b/a ≥ 2^-27: h rounded,
 // then one Newton step h − (h² − a² − b²)/(2h), where the residual is written (Borges) from
 // δ = h − b (exact when h ≤ 2b) or δ = h − a (exact: a ≤ h ≤ √2 a) as a(2δ − a) + δ(δ − 2(a − b))
-// or 2δ(a − 2b) + (4δ − b)b + δ², so that no term cancels badly.
+// or 2δ(a − 2b) + (4δ − b)b + δ², so that no term cancels badly. The two forms behind a branch:
+// computing both and selecting one without a branch was 1.5× slower where the branch is predicted
+// (and 2× faster on inputs that mispredict it, where the branch is still faster than the C library).
 [[gnu::always_inline]] constexpr two_term<double> hypot_parts(double a, double b) noexcept {
   const double h = sqrt_of_positive(a * a + b * b);
-  const double d1 = h - b, r1 = a * (2.0 * d1 - a) + (d1 - 2.0 * (a - b)) * d1;
-  const double d2 = h - a, r2 = 2.0 * d2 * (a - 2.0 * b) + ((4.0 * d2 - b) * b + d2 * d2);
-  const double residual = select_less_equal(h, 2.0 * b, r1, r2);  // no branch
+  double residual;
+  if (h <= 2.0 * b) {
+    const double d1 = h - b;
+    residual = a * (2.0 * d1 - a) + (d1 - 2.0 * (a - b)) * d1;
+  } else {
+    const double d2 = h - a;
+    residual = 2.0 * d2 * (a - 2.0 * b) + ((4.0 * d2 - b) * b + d2 * d2);
+  }
   return {h, -residual / (2.0 * h)};
 }
 

@@ -98,9 +98,12 @@ constexpr double atan_float_kernel(double u) noexcept {
 // asin(s) ≈ s + s·z·P(z), z = s², 0 ≤ z ≤ 1/4: a degree-6 minimax P for the relative error,
 // |error| < 2^-35.8 (coefficients computed for hamilton with the Remez algorithm).
 constexpr double asin_float_kernel(double s, double z) noexcept {
-  const double p = 0x1.55555605cd59fp-3 + z * (0x1.3332aa05fb3f0p-4 + z * (0x1.6ddabff6b303fp-5 +
-                   z * (0x1.ed5d167bbee43p-6 + z * (0x1.931fa0e036550p-6 + z * (0x1.ec24397e0c6acp-8 +
-                   z * 0x1.1bd297912180ap-5)))));
+  // Estrin's scheme: a dependency chain of four multiplications and additions instead of Horner's
+  // seven; every float result of asin and acos is the same as with Horner's (checked over all floats)
+  const double z2 = z * z, z4 = z2 * z2;
+  const double p01 = 0x1.55555605cd59fp-3 + z * 0x1.3332aa05fb3f0p-4, p23 = 0x1.6ddabff6b303fp-5 + z * 0x1.ed5d167bbee43p-6,
+               p45 = 0x1.931fa0e036550p-6 + z * 0x1.ec24397e0c6acp-8;
+  const double p = (p01 + z2 * p23) + z4 * (p45 + z2 * 0x1.1bd297912180ap-5);
   return s + s * z * p;
 }
 

@@ -76,11 +76,10 @@ constexpr double tan_kernel(double x, double y, bool cotangent) noexcept {
     y = d.lo;
   }
   const double z = x * x, w = z * z, v = z * x;
-  // Horner's scheme for the two leading terms, Estrin's below them: a shorter dependency chain
-  // with the rounding of the leading terms as in fdlibm's order
+  // Estrin's scheme for the odd and the even powers of x^4: a short dependency chain
   const double w2 = w * w;
-  const double odd = t1 + w * (t3 + w * ((t5 + w * t7) + w2 * (t9 + w * t11)));
-  const double even = z * (t2 + w * (t4 + w * ((t6 + w * t8) + w2 * (t10 + w * t12))));
+  const double odd = (t1 + w * t3) + w2 * ((t5 + w * t7) + w2 * (t9 + w * t11));
+  const double even = z * ((t2 + w * t4) + w2 * ((t6 + w * t8) + w2 * (t10 + w * t12)));
   const double c = 0x1p36 * x + x, h = c - (c - x), h3 = h * h * h;  // h: 17 bits, so h³ is exact
   const two_term<double> lead = fast_two_sum(x, t0 * h3);
   const double rest = lead.lo + ((y + z * (v * (odd + even) + y)) + t0 * ((x - h) * (z + h * (x + h))));
@@ -153,11 +152,37 @@ constexpr double sin_float_placed(double r, std::uint32_t q) noexcept {
   return b + b * z * ((k.p0 + z * k.p1) + w * ((k.p2 + z * k.p3) + w * k.p4));
 }
 
+/** sin r and cos r of the reduced float argument at once, for sincos and tan, which need both:
+ *  the sine's and the cosine's rows of float_quadrant_kernels with their constants folded (b = r
+ *  and b = 1, p4 = 0 for the sine), so the same bits as sin_float_placed for q = 0 and 1; the
+ *  other quadrants only negate (exactly), which float_placed_both does in the bits, without the
+ *  table loads. */
+struct float_sin_cos { double sin, cos; };
+constexpr float_sin_cos float_kernels_both(double r) noexcept {
+  const double z = r * r, w = z * z;
+  return {r + r * z * ((fs0 + z * fs1) + w * (fs2 + z * fs3)), 1.0 + z * ((fc0 + z * fc1) + w * ((fc2 + z * fc3) + w * fc4))};
+}
+/** {sin, cos}(r + q·π/2) of the reduced float argument: place_in_quadrant of the two kernels. */
+constexpr sincos_result<double> float_placed_both(double r, std::uint32_t q) noexcept {
+  const float_sin_cos k = float_kernels_both(r);
+  return place_in_quadrant(k.sin, k.cos, q, 0);
+}
+/** tan(r + q·π/2) = sin r / cos r for q even, −(cos r / sin r) for q odd: the same bits as the
+ *  quotient of the placed kernels ((−s)/(−c) = s/c and c/(−s) = (−c)/s = −(c/s) exactly). */
+constexpr double float_tan_placed(double r, std::uint32_t q) noexcept {
+  const float_sin_cos k = float_kernels_both(r);
+  const std::uint64_t odd = std::uint64_t(0) - (q & 1u), s = to_bits(k.sin), c = to_bits(k.cos);
+  const double t = from_bits<double>((s & ~odd) | (c & odd)) / from_bits<double>((c & ~odd) | (s & odd));
+  return from_bits<double>(to_bits(t) ^ (odd & sign_mask<double>));
+}
+
 // The float functions off their common case |x| < 1.5·2^16, out of line so that the common case
-// inlines small: ±inf and NaN, Cody–Waite with three constants below 2^28, Payne–Hanek above.
+// inlines small: ±inf and NaN, and Payne–Hanek in integers for every finite |x| >= 1.5·2^16 (one
+// path without a branch on the magnitude, which random inputs mispredict; its float results equal
+// those of the Cody–Waite reduction with three constants that served below 2^28 before, checked
+// over all floats).
 constexpr reduced_float reduce_float_long(float x) noexcept {  // finite |x| >= short_limit_float
-  const double d = double(x);
-  return abs(d) < medium_limit_float ? reduce_float_medium(d) : reduce_float_huge(x);
+  return reduce_float_huge(x);
 }
 [[gnu::noinline]] constexpr float sin_float_long(float x) noexcept {
   if (!is_finite(x)) return not_finite(x);
@@ -172,12 +197,13 @@ constexpr reduced_float reduce_float_long(float x) noexcept {  // finite |x| >= 
 [[gnu::noinline]] constexpr sincos_result<float> sincos_float_long(float x) noexcept {
   if (!is_finite(x)) return {not_finite(x), not_finite(x)};
   const reduced_float r = reduce_float_long(x);
-  return {float(sin_float_placed(r.r, r.quadrant)), float(sin_float_placed(r.r, r.quadrant + 1u))};
+  const sincos_result<double> v = float_placed_both(r.r, r.quadrant);
+  return {float(v.sin), float(v.cos)};
 }
 [[gnu::noinline]] constexpr float tan_float_long(float x) noexcept {
   if (!is_finite(x)) return not_finite(x);
   const reduced_float r = reduce_float_long(x);
-  return float(sin_float_placed(r.r, r.quadrant) / sin_float_placed(r.r, r.quadrant + 1u));
+  return float(float_tan_placed(r.r, r.quadrant));
 }
 
 }  // namespace detail
@@ -236,14 +262,15 @@ constexpr reduced_float reduce_float_long(float x) noexcept {  // finite |x| >= 
 // arithmetic on a NaN), inline; the rest out of line.
 
 /** sin x and cos x of a float, the same bits as sin(x) and cos(x): reduced in double (Cody–Waite
- *  below 2^28, else Payne–Hanek), minimax polynomials of degree 9 and 10 in double, rounded once.
+ *  below 1.5·2^16, else Payne–Hanek), minimax polynomials of degree 9 and 10 in double, rounded once.
  *  sincos(±0) = {±0, 1}; ±inf and NaN give NaN. */
 [[gnu::always_inline]] constexpr sincos_result<float> sincos(float x) noexcept {
   const double d = double(x);
   if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::sincos_float_long(x);
   const detail::reduced_float r = detail::reduce_float_short(d);
-  const float s = float(detail::sin_float_placed(r.r, r.quadrant));
-  return {x == 0.0f ? x : s, float(detail::sin_float_placed(r.r, r.quadrant + 1u))};
+  const sincos_result<double> v = detail::float_placed_both(r.r, r.quadrant);
+  const float s = float(v.sin);
+  return {x == 0.0f ? x : s, float(v.cos)};
 }
 
 /** sin x of a float, within 1 ulp, the same bits as sincos(x).sin. sin(±0) = ±0, sin(±inf) = NaN. */
@@ -269,7 +296,7 @@ constexpr reduced_float reduce_float_long(float x) noexcept {  // finite |x| >= 
   const double d = double(x);
   if (!(d < detail::short_limit_float && d > -detail::short_limit_float)) return detail::tan_float_long(x);
   const detail::reduced_float r = detail::reduce_float_short(d);
-  const float t = float(detail::sin_float_placed(r.r, r.quadrant) / detail::sin_float_placed(r.r, r.quadrant + 1u));
+  const float t = float(detail::float_tan_placed(r.r, r.quadrant));
   return x == 0.0f ? x : t;
 }
 

@@ -87,23 +87,6 @@ template<class F> constexpr F round_to_nearest_integer(F x) noexcept {
   return copy_sign(r, x);  // keeps −0 for −0.4
 }
 
-/** a where lhs <= rhs, else b, without a branch: at run time on x86-64 by a compare mask in the
- *  vector registers (GCC turns `lhs <= rhs ? a : b`, and selects written as arithmetic, into
- *  branches, which random inputs mispredict); the same value as the plain select. */
-#if defined(__x86_64__) && defined(__SSE2__)
-typedef double select_double2 __attribute__((vector_size(16)));
-typedef long long select_mask2 __attribute__((vector_size(16)));
-inline double select_by_mask(select_mask2 mask, double a, double b) noexcept {
-  return select_double2((mask & select_mask2(select_double2{a, 0.0})) | (~mask & select_mask2(select_double2{b, 0.0})))[0];
-}
-#endif
-constexpr double select_less_equal(double lhs, double rhs, double a, double b) noexcept {
-#if defined(__x86_64__) && defined(__SSE2__)
-  if (!std::is_constant_evaluated()) return select_by_mask(select_double2{lhs, 0.0} <= select_double2{rhs, 0.0}, a, b);
-#endif
-  return lhs <= rhs ? a : b;
-}
-
 /** The number of representable values from a to b (0 when equal, 1 for neighbours; +0 and −0
  *  are 0 apart). For measuring errors in ulps; a and b must not be NaN. */
 template<class F> constexpr bits_t<F> ulp_distance(F a, F b) noexcept {

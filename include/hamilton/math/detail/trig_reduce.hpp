@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "fp.hpp"
 
@@ -52,12 +53,9 @@ constexpr reduced_angle reduce_medium(double x) noexcept {
 }
 
 // For float arguments, reduced in double: π/2 = g1 + fl(π/2 − g1) + O(2^-90), g1 with 37
-// significant bits, so that n·g1 is exact for n < 2^16; and π/2 = f1 + f2 + fl(π/2 − f1 − f2)
-// + O(2^-107), f1 and f2 with 25 significant bits, so that n·f1 and n·f2 are exact for n < 2^28.
+// significant bits, so that n·g1 is exact for n < 2^16 (larger arguments: reduce_float_huge).
 inline constexpr double pio2_short_1 = 0x1.921fb5444p+0, pio2_short_2 = 0x1.68c234c4c6629p-39;
-inline constexpr double pio2_float_1 = 0x1.921fb5p+0, pio2_float_2 = 0x1.110b46p-26,
-                        pio2_float_3 = 0x1.1a62633145c07p-54;
-inline constexpr double short_limit_float = 0x1.8p16, medium_limit_float = 0x1p28;
+inline constexpr double short_limit_float = 0x1.8p16;
 
 /** r = x − n·π/2 in double and n mod 4, for a float x. */
 struct reduced_float {
@@ -68,17 +66,14 @@ struct reduced_float {
 /** x − n·π/2 for a float |x| < short_limit_float (|n| < 2^16), in double, with relative error
  *  below 2^-44: the absolute error is below |n|·2^-88, and no float is closer than 2^-29.2 to a
  *  multiple of π/2 (a sweep over all floats). For |x| < π/4, n = 0 and r = x exactly; −x gives −r
- *  and −n. n mod 4 from n as an integer (no bit cast: fewer constant-evaluation steps). */
+ *  and −n. n mod 4: in constant evaluation from n as an integer (no bit cast: fewer steps), at
+ *  run time from the low bits of t = x·2/π + 1.5·2^52, which hold n in two's complement (the
+ *  same value, with a shorter latency than the conversion of n). */
 constexpr reduced_float reduce_float_short(double x) noexcept {
-  const double n = (x * two_over_pi + rounding_shifter) - rounding_shifter;
-  return {(x - n * pio2_short_1) - n * pio2_short_2, std::uint32_t(std::int64_t(n)) & 3u};
-}
-
-/** The same for short_limit_float <= |x| < medium_limit_float (|n| < 2^28), relative error below
- *  2^-44 (absolute below |n|·2^-104). */
-constexpr reduced_float reduce_float_medium(double x) noexcept {
-  const double n = (x * two_over_pi + rounding_shifter) - rounding_shifter;
-  return {((x - n * pio2_float_1) - n * pio2_float_2) - n * pio2_float_3, std::uint32_t(std::int64_t(n)) & 3u};
+  const double t = x * two_over_pi + rounding_shifter, n = t - rounding_shifter;
+  const double r = (x - n * pio2_short_1) - n * pio2_short_2;
+  if (std::is_constant_evaluated()) return {r, std::uint32_t(std::int64_t(n)) & 3u};
+  return {r, std::uint32_t(to_bits(t)) & 3u};
 }
 
 // Payne–Hanek ----------------------------------------------------------------------------------
