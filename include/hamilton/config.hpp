@@ -23,8 +23,9 @@
  *  quaternion<float> one component a register. Under the System V ABI's convention they come
  *  back packed in pairs into vector registers (12 and 16 bytes), and even inlined those pairs
  *  stay in the caller's code as two-lane vector operations, which stop Clang's loop vectorizer:
- *  a loop `r[i] = rotate(q[i], v[i])` over floats ran 7.6x slower than Eigen's at
- *  -O3 -march=native, and a loop of float products 1.5x (10x for a product of 8). With it they
+ *  a loop `r[i] = rotate(q[i], v[i])` over floats ran 7.5x slower than Eigen's at
+ *  -O3 -march=native, a loop of float products 1.5x and of products of 8 1.7x (now 1.03, 0.48
+ *  and 0.18). With it they
  *  vectorize as the plain loop of scalars does. GCC, which needs none of it, gets nothing; nor do
  *  other targets. It is part of the functions' types (a pointer to one is a __regcall pointer)
  *  and their mangled names: define it as empty before the first include for the System V

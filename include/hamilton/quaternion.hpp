@@ -378,12 +378,13 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> normalize
   const T r = T(1) / math::sqrt(squared_norm(s));
   return {s.w * r, s.x * r, s.y * r, s.z * r};
 }
-#if defined(__clang__) && defined(__AVX__) && !defined(HAMILTON_NO_SIMD)
+#if defined(__clang__) && defined(__x86_64__) && defined(__AVX__) && !defined(HAMILTON_NO_SIMD)
 // Clang with AVX, where it vectorizes a loop across elements (see detail/simd.hpp), but not one
 // with a branch to a call: normalize's plain path, scaled path and infinite case in one form
 // without branches, at run time (constant evaluation refuses its arithmetic on inf and NaN).
 // The same bits as the plain formula in the plain range (k = 0, factors 1) and as
-// normalize_uncommon outside it. (GCC 12 vectorizes neither this form, "no vectype" for its bit
+// normalize_uncommon outside it, for every input without a NaN (with one: NaN components, whose
+// sign and payload may differ). (GCC 12 vectorizes neither this form, "no vectype" for its bit
 // casts, nor the square root, which keeps its errno call: it keeps the branch, which it runs
 // faster. The inverse in this form, vectorized, ran 1.4x slower than with its branch: its eight
 // more multiplications by the factors.) Integer lanes of the float's width, so that they
@@ -421,8 +422,8 @@ template<class T> HAMILTON_INLINE inline quaternion<T> normalize_without_branche
 inline constexpr bool branch_free_forms = false;
 template<class T> quaternion<T> normalize_without_branches(const quaternion<T>& q);
 #endif
-// q (1/|q|): the plain formula where |q|² is in the plain range (one test; no square root for a unit q in constant evaluation),
-// the same bits as the scaled form there; the rest apart. One division and four multiplications
+// q (1/|q|): the plain formula where |q|² is in the plain range (one test; no square root for a
+// unit q in constant evaluation); the rest apart (normalize_uncommon). One division and four multiplications
 // (as GLM's), where four divisions would take half as long again on the divider, for one
 // rounding more: within 2 ulps of the exact q/|q| (tests/rotations.cpp measures it).
 template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(const quaternion<T>& q) {

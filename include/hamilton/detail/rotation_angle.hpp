@@ -14,8 +14,8 @@ namespace hamilton::detail {
 // identity sin φ/(1 + cos φ)), and for φ ≥ π/4 tan((π/2 − φ)/2) = |w|/(r + s): either quotient t
 // is at most tan(π/8) < 7/16, where atan needs no reduction (steep: s² ≥ w², φ ≥ π/4 but for
 // rounding, where both quotients are within an ulp of tan(π/8)). Then 2 atan2(s, w) is, with
-// a = 4 atan(t): a or π − a for w ≥ 0, 2π − a or π + a for w < 0 (the sign bit: w = −0 gives
-// 2π, as atan2(0, −0) = π). In double; for T = float with float's shorter polynomial, for the
+// a = 4 atan(t): a or π − a for w ≥ 0, 2π − a or π + a for w < 0 (by the sign bit; s = 0 with
+// w < 0 gives 2π, as atan2(0, w) = π). In double; for T = float with float's shorter polynomial, for the
 // caller to round once to float. to_axis_angle's angle, and slerp's Ω = 2 atan2(|p − q|, |p + q|).
 template<class T> constexpr double twice_atan2(double s, double w, double r, bool steep) {
   namespace fp = math::detail;
