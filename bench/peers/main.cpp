@@ -1,9 +1,9 @@
 // bench/peers/main.cpp: hamilton against Eigen 3.4, GLM 0.9.9.8, Boost.Math's quaternion and a
 // hand-written struct (naive.cpp), side by side in one run, float and double. Every library
 // gets the same inputs (1024 random unit and non-unit quaternions, vectors, unit axes, angles,
-// t, from a fixed seed), converted to its own types before timing; its kernels are its own
-// operations in plain loops, in a translation unit of its own (see suite.hpp). The timed unit
-// is one loop over the 1024 elements; the repetitions of all benchmarks run in random
+// t, from a fixed seed; --elements=N for N), converted to its own types before timing; its
+// kernels are its own operations in plain loops, in a translation unit of its own (see
+// suite.hpp). The timed unit is one loop over the elements; the repetitions of all benchmarks run in random
 // interleaved order. Before timing, a check that every library computes the same results
 // (against the naive formulas in long double); then, after the run, a table: the median CPU
 // time per element of each library, and hamilton's over the best of Eigen and GLM and over the
@@ -13,12 +13,15 @@
 //   hamilton_peers --check                    only the agreement check (the ctest bench.peers_agree)
 //   hamilton_peers --table_out=FILE           also write the table to FILE, tab-separated
 //                                             (scripts/bench combines several runs' tables)
+//   hamilton_peers --elements=N               N elements a loop instead of 1024 (see peers.hpp:
+//                                             with 65536 the branch predictor cannot learn the inputs)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -38,8 +41,15 @@ const char* label(op o) {
     case op::product: return "product";
     case op::product8: return "product of 8";
     case op::rotate: return "rotate";
-    case op::rotate_many: return "rotate 1024 vectors";
-    case op::rotate_batch: return "rotate 1024 vectors (batch)";
+    // n vectors: built on the first call, after main has set n (--elements)
+    case op::rotate_many: {
+      static const std::string many = "rotate " + std::to_string(n) + " vectors";
+      return many.c_str();
+    }
+    case op::rotate_batch: {
+      static const std::string batch = "rotate " + std::to_string(n) + " vectors (batch)";
+      return batch.c_str();
+    }
     case op::to_matrix: return "to_matrix";
     case op::normalize: return "normalize";
     case op::inverse: return "inverse";
@@ -322,10 +332,10 @@ void print_table(const collecting_reporter& reporter, const std::string& table_o
   };
   std::FILE* tsv = table_out.empty() ? nullptr : std::fopen(table_out.c_str(), "w");
   if (!table_out.empty() && !tsv) std::fprintf(stderr, "hamilton_peers: cannot write %s\n", table_out.c_str());
-  std::printf("\nmedian CPU time per element over the repetitions, ns (1024 elements a loop); %s\n", HAMILTON_PEERS_BUILD);
-  std::printf("| %-27s | %-6s | %8s | %8s | %8s | %8s | %8s | %11s | %12s |\n", "operation", "type", "hamilton", "Eigen",
+  std::printf("\nmedian CPU time per element over the repetitions, ns (%zu elements a loop); %s\n", n, HAMILTON_PEERS_BUILD);
+  std::printf("| %-28s | %-6s | %8s | %8s | %8s | %8s | %8s | %11s | %12s |\n", "operation", "type", "hamilton", "Eigen",
               "GLM", "Boost", "naive", "h / best EG", "h / naive");
-  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(29, '-').c_str(), std::string(8, '-').c_str(),
+  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(30, '-').c_str(), std::string(8, '-').c_str(),
               std::string(10, '-').c_str(), std::string(10, '-').c_str(), std::string(10, '-').c_str(),
               std::string(10, '-').c_str(), std::string(10, '-').c_str(), std::string(13, '-').c_str(),
               std::string(14, '-').c_str());
@@ -347,7 +357,7 @@ void print_table(const collecting_reporter& reporter, const std::string& table_o
         const int shown = int(s.size()) - (s == "—" ? 2 : 0);
         return std::string(std::size_t(std::max(0, w - shown)), ' ') + s;
       };
-      std::printf("| %-27s | %-6s | %s | %s | %s | %s | %s | %s | %s |\n", label(o), type,
+      std::printf("| %-28s | %-6s | %s | %s | %s | %s | %s | %s | %s |\n", label(o), type,
                   pad(cell(t[0], "%.2f"), 8).c_str(), pad(cell(t[1], "%.2f"), 8).c_str(), pad(cell(t[2], "%.2f"), 8).c_str(),
                   pad(cell(t[3], "%.2f"), 8).c_str(), pad(cell(t[4], "%.2f"), 8).c_str(), pad(cell(vs_best, "%.2f"), 11).c_str(),
                   pad(cell(vs_naive, "%.2f"), 12).c_str());
@@ -367,7 +377,7 @@ void print_table(const collecting_reporter& reporter, const std::string& table_o
       "- nlerp: neither Eigen nor GLM has one: the blend on the shorter arc from their dot, arithmetic (GLM:\n"
       "  glm::lerp) and normalize.\n"
       "- rotate: Eigen and GLM q * v; Boost has no vector type, no matrix, no interpolation or axis-angle form.\n"
-      "  The batch row is hamilton's rotate(q, in, out) over the 1024 vectors; its peer columns repeat\n"
+      "  The batch row is hamilton's rotate(q, in, out) over the same vectors; its peer columns repeat\n"
       "  the row above (the peers have no batch form: a loop of q * v).\n"
       "Contracts are not the same: the peers' are weaker, hamilton's must not be slower for it.\n"
       "- from_axis_angle: Eigen's AngleAxis, glm::angleAxis and naive take the axis as unit on trust;\n"
@@ -400,6 +410,14 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--check") check_only = true;
     else if (a.rfind("--table_out=", 0) == 0) table_out = a.substr(12);
+    else if (a.rfind("--elements=", 0) == 0) {
+      const long long e = std::atoll(a.c_str() + 11);
+      if (e < 8 || e > (1 << 24)) {
+        std::fprintf(stderr, "hamilton_peers: --elements must be in [8, 2^24], not %s\n", a.c_str() + 11);
+        return 2;
+      }
+      n = std::size_t(e);
+    }
     else args.push_back(argv[i]);
   }
 

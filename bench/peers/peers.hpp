@@ -11,8 +11,12 @@
 
 namespace peers {
 
-// Elements an input array holds: the timed unit is one loop over them.
-inline constexpr std::size_t n = 1024;
+// Elements an input array holds: the timed unit is one loop over them. 1024 by default;
+// hamilton_peers --elements=N sets it before the inputs are made. With 1024 inputs replayed loop
+// after loop, the processor's branch predictor learns the branches a library takes for each of
+// them (glibc's sinf, cosf and acosf branch on the argument's range); with 65536 it cannot, and
+// branchy code pays its mispredictions, as it does on inputs it has not seen.
+inline std::size_t n = 1024;
 // product of 8 reads q[i], ..., q[i + 7]: its input array is longer by this.
 inline constexpr std::size_t product8_extra = 7;
 
