@@ -111,14 +111,22 @@ HAMILTON_INLINE inline Q simd_product(const Q& p, const Q& q, const F& finish = 
     using V = typename simd4<T>::type;
     using M = typename simd4_mask<T>::type;
     constexpr auto s = simd4_mask<T>::sign;
-      V a = __builtin_bit_cast(V, q);
-    if constexpr (conjugate_q) a = flip(a, M{0, s, s, s});
-    const V b = __builtin_bit_cast(V, p);
-    const V first = __builtin_shufflevector(b, b, 0, 0, 0, 0) * a +
-                    flip(__builtin_shufflevector(b, b, 2, 2, 2, 2) * __builtin_shufflevector(a, a, 2, 3, 0, 1), M{s, 0, 0, s});
-    const V second =
-        flip(__builtin_shufflevector(b, b, 1, 1, 1, 1) * __builtin_shufflevector(a, a, 1, 0, 3, 2), M{s, 0, s, 0}) +
-        flip(__builtin_shufflevector(b, b, 3, 3, 3, 3) * __builtin_shufflevector(a, a, 3, 2, 1, 0), M{s, s, 0, 0});
+    // The lanes are shuffled as integers: g++ then copies and shuffles in one instruction
+    // (pshufd) where a float shuffle needs a copy first (shufps overwrites its operand); 22
+    // instructions a product instead of 27, as Eigen's SSE product (Clang emits the same either way)
+    M a = __builtin_bit_cast(M, q);
+    if constexpr (conjugate_q) a = a ^ M{0, s, s, s};
+    const M b = __builtin_bit_cast(M, p);
+    auto lanes = [](const M& m, auto... i) { return __builtin_bit_cast(V, __builtin_shufflevector(m, m, decltype(i)::value...)); };
+    using std::integral_constant;
+    using i0 = integral_constant<int, 0>;
+    using i1 = integral_constant<int, 1>;
+    using i2 = integral_constant<int, 2>;
+    using i3 = integral_constant<int, 3>;
+    const V first = lanes(b, i0{}, i0{}, i0{}, i0{}) * __builtin_bit_cast(V, a) +
+                    flip(lanes(b, i2{}, i2{}, i2{}, i2{}) * lanes(a, i2{}, i3{}, i0{}, i1{}), M{s, 0, 0, s});
+    const V second = flip(lanes(b, i1{}, i1{}, i1{}, i1{}) * lanes(a, i1{}, i0{}, i3{}, i2{}), M{s, 0, s, 0}) +
+                     flip(lanes(b, i3{}, i3{}, i3{}, i3{}) * lanes(a, i3{}, i2{}, i1{}, i0{}), M{s, s, 0, 0});
     return __builtin_bit_cast(Q, finish(V(first + second)));
   }
 }
