@@ -130,12 +130,12 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr axis_angle<T> to_axis_a
 }
 
 // The common path of both, in double (a float q's components converted exactly): s2 = |v|²,
-// w2 = w², r2 = |q|², each in the plain range; the angle by twice_atan2, the axis as v (1/|v|),
+// r2 = |q|², each in the plain range; the angle by twice_atan2, the axis as v (1/|v|),
 // rounded once to T.
 template<class T>
-HAMILTON_INLINE constexpr axis_angle<T> plain_axis_angle(double x, double y, double z, double w, double s2, double w2, double r2) {
+HAMILTON_INLINE constexpr axis_angle<T> plain_axis_angle(double x, double y, double z, double w, double s2, double r2) {
   const double s = math::detail::sqrt_of_positive(s2);
-  const T angle = T(twice_atan2<T>(s, w, math::detail::sqrt_of_positive(r2), s2 >= w2));
+  const T angle = T(twice_atan2<T>(s, w, math::detail::sqrt_of_positive(r2)));
   if (!(s2 > 0.0)) return {{T(1), T(0), T(0)}, angle};
   const double f = 1.0 / s;
   return {{T(x * f), T(y * f), T(z * f)}, angle};
@@ -157,9 +157,9 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
   if constexpr (std::is_same_v<T, double>) {
     // The plain range for |q|² and for |v|² (or v = 0 exactly), so that s and r are accurate
     if (__builtin_is_constant_evaluated() && !detail::below_plain_bound(q.w, q.x, q.y, q.z)) return detail::to_axis_angle_uncommon(q);
-    const double s2 = detail::sum_of_squares(q.x, q.y, q.z), w2 = q.w * q.w, r2 = s2 + w2;
+    const double s2 = detail::sum_of_squares(q.x, q.y, q.z), r2 = s2 + q.w * q.w;
     if (detail::is_plain_sum(r2) && (s2 >= detail::plain_floor<double> || (q.x == 0.0 && q.y == 0.0 && q.z == 0.0))) [[likely]] {
-      return detail::plain_axis_angle<double>(q.x, q.y, q.z, q.w, s2, w2, r2);
+      return detail::plain_axis_angle<double>(q.x, q.y, q.z, q.w, s2, r2);
     }
     return detail::to_axis_angle_uncommon(q);
   } else if constexpr (std::is_same_v<T, float>) {
@@ -171,9 +171,9 @@ template<real_field_scalar T> constexpr axis_angle<T> to_axis_angle(const quater
         !(-big <= q.w && q.w <= big && -big <= q.x && q.x <= big && -big <= q.y && q.y <= big && -big <= q.z && q.z <= big))
       return detail::to_axis_angle_uncommon(q);
     const double x = double(q.x), y = double(q.y), z = double(q.z), w = double(q.w);
-    const double s2 = detail::sum_of_squares(x, y, z), w2 = w * w, r2 = s2 + w2;
+    const double s2 = detail::sum_of_squares(x, y, z), r2 = s2 + w * w;
     if (!(r2 > 0.0 && r2 <= std::numeric_limits<double>::max())) [[unlikely]] return detail::to_axis_angle_uncommon(q);
-    return detail::plain_axis_angle<float>(x, y, z, w, s2, w2, r2);
+    return detail::plain_axis_angle<float>(x, y, z, w, s2, r2);
   } else {
     return detail::to_axis_angle_uncommon(q);
   }

@@ -85,7 +85,7 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
     const T a = math::sqrt(a2), b = math::sqrt(b2), h2 = a2 + b2;
     T omega;  // 2 atan2(a, b): for double with one division (detail/rotation_angle.hpp; float's atan2 has one)
     if constexpr (std::is_same_v<T, double>)
-      omega = detail::twice_atan2<double>(a, b, math::detail::sqrt_of_positive(h2), a2 >= b2);
+      omega = detail::twice_atan2<double>(a, b, math::detail::sqrt_of_positive(h2));
     else
       omega = T(2) * math::atan2(a, b);
     // sin Ω = 2ab/h2 and cos Ω = (b2 − a2)/h2: c_r = sin(tΩ) h2/(2ab), c_p = cos(tΩ) − sin(tΩ) (b2 − a2)/(2ab),
