@@ -72,10 +72,10 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> from_unco
 // one division, not three; a unit axis (|axis|² = 1 exactly) comes through exactly. The others
 // from_uncommon_axis_angle, which also checks the precondition: a common axis meets it.
 template<class T> HAMILTON_INLINE constexpr quaternion<T> axis_angle_quaternion(const vec3<T>& axis, const T& angle) {
-  const T n = plain_norm(axis.x, axis.y, axis.z);
-  if (n > T(0) && -largest_finite<T> <= angle && angle <= largest_finite<T>) [[likely]] {
+  const T s = plain_sum_of_squares(axis.x, axis.y, axis.z);
+  if (is_plain_sum(s) && -largest_finite<T> <= angle && angle <= largest_finite<T>) [[likely]] {
     const math::sincos_result<T> half = math::sincos(angle / T(2));
-    const T f = half.sin / n;
+    const T f = half.sin / root_of_plain_sum(s);
     return {half.cos, axis.x * f, axis.y * f, axis.z * f};
   }
   return from_uncommon_axis_angle(axis, angle);

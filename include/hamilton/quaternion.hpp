@@ -430,9 +430,9 @@ template<class T> HAMILTON_INLINE constexpr quaternion<T> unchecked_normalize(co
   if constexpr (branch_free_forms && is_ieee_scalar<T>) {
     if (!__builtin_is_constant_evaluated()) return normalize_without_branches(q);
   }
-  const T n = plain_root_of(plain_squared_norm(q));
-  if (n > T(0)) [[likely]] {
-    const T r = T(1) / n;
+  const T s = plain_squared_norm(q);
+  if (is_plain_sum(s)) [[likely]] {
+    const T r = T(1) / root_of_plain_sum(s);
     if constexpr (simd_scalar<T>) {
       if (!__builtin_is_constant_evaluated()) return simd_multiplied(q, r);
     }

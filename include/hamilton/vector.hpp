@@ -104,8 +104,11 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr vec3<T> normalize_uncom
 }
 // a / |a|: the plain formula where plain_norm applies (the same bits), the rest apart.
 template<class T> HAMILTON_INLINE constexpr vec3<T> unchecked_normalize(const vec3<T>& a) {
-  const T n = plain_norm(a.x, a.y, a.z);
-  if (n > T(0)) [[likely]] return {a.x / n, a.y / n, a.z / n};
+  const T s = plain_sum_of_squares(a.x, a.y, a.z);
+  if (is_plain_sum(s)) [[likely]] {
+    const T n = root_of_plain_sum(s);
+    return {a.x / n, a.y / n, a.z / n};
+  }
   return normalize_uncommon(a);
 }
 }  // namespace detail

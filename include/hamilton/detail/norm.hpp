@@ -64,10 +64,18 @@ template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(c
 // range (is_plain_sum; in constant evaluation exactly 1, with no square root, where s is 1: the
 // same bits, about 60 Clang steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the
 // caller takes its uncommon path. plain_norm takes the two to four components.
+template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s);
+// √s for an s that passed is_plain_sum (finite, positive, normal): for float and double the
+// square root with no test left (sqrt_of_positive: the same value as math::sqrt there), so
+// that the callers' common path has the one range test.
+template<class T> HAMILTON_INLINE constexpr T root_of_plain_sum(const T& s) {
+  if (__builtin_is_constant_evaluated() && s == T(1)) return s;
+  if constexpr (is_ieee_scalar<T>) return math::detail::sqrt_of_positive(s);
+  else return math::sqrt(s);
+}
 template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s) {
   if (!is_plain_sum(s)) return T(0);
-  if (__builtin_is_constant_evaluated() && s == T(1)) return s;
-  return math::sqrt(s);
+  return root_of_plain_sum(s);
 }
 template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
   return plain_root_of(plain_sum_of_squares(a, rest...));

@@ -81,8 +81,8 @@ template<class F> constexpr F sqrt_special(F x) noexcept {
 template<class F> inline constexpr bool has_sqrt_instruction = true;
 typedef double sqrt_double2 __attribute__((vector_size(16)));
 typedef float sqrt_float4 __attribute__((vector_size(16)));
-inline double sqrt_instruction(double x) noexcept { return __builtin_ia32_sqrtsd(sqrt_double2{x, 0.0})[0]; }
-inline float sqrt_instruction(float x) noexcept { return __builtin_ia32_sqrtss(sqrt_float4{x, 0.0f, 0.0f, 0.0f})[0]; }
+inline double sqrt_instruction(double x) noexcept { return __builtin_ia32_sqrtsd(sqrt_double2{x, x})[0]; }
+inline float sqrt_instruction(float x) noexcept { return __builtin_ia32_sqrtss(sqrt_float4{x, x, x, x})[0]; }
 #elif defined(__aarch64__)
 template<class F> inline constexpr bool has_sqrt_instruction = true;
 inline double sqrt_instruction(double x) noexcept {
@@ -124,6 +124,14 @@ constexpr double sqrt_of_positive(double x) noexcept {
     if (!std::is_constant_evaluated()) return sqrt_instruction(x);
   }
   return x == 0.0 ? x : sqrt_newton(x);
+}
+/** √x for finite x >= 0 in float, correctly rounded, without tests at run time: sqrt(float)'s
+ *  value there. */
+constexpr float sqrt_of_positive(float x) noexcept {
+  if constexpr (has_sqrt_instruction<float>) {
+    if (!std::is_constant_evaluated()) return sqrt_instruction(x);
+  }
+  return x == 0.0f ? x : float(sqrt_newton(double(x)));
 }
 
 // At run time, the instruction's root where x > 0 (+inf included) and sqrt_special(x) elsewhere.
