@@ -82,7 +82,8 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
   const quaternion<T> d = p - r, e = p + r;
   const T a2 = detail::plain_squared_norm(d), b2 = detail::plain_squared_norm(e);
   if (detail::slerp_common_floor<T> <= a2 && a2 < detail::plain_ceiling<T> && detail::is_plain_sum(b2)) [[likely]] {
-    const T a = math::sqrt(a2), b = math::sqrt(b2), h2 = a2 + b2;
+    // a2 and b2 are finite, positive and normal here: their roots need no test
+    const T a = detail::root_of_plain_sum(a2), b = detail::root_of_plain_sum(b2), h2 = a2 + b2;
     T omega;  // 2 atan2(a, b): for double with one division (detail/rotation_angle.hpp; float's atan2 has one)
     if constexpr (std::is_same_v<T, double>)
       omega = detail::twice_atan2<double>(a, b, math::detail::sqrt_of_positive(h2));
