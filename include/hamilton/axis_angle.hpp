@@ -68,7 +68,7 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> from_unco
 }
 
 // cos(θ/2) + u sin(θ/2), u = axis/|axis|. The common inputs (a finite angle, an axis in the plain
-// range) take one test and the plain |axis| (plain_norm), and u sin(θ/2) as axis (sin(θ/2)/|axis|):
+// range) take one test and the plain |axis| (root_of_plain_sum), and u sin(θ/2) as axis (sin(θ/2)/|axis|):
 // one division, not three; a unit axis (|axis|² = 1 exactly) comes through exactly. The others
 // from_uncommon_axis_angle, which also checks the precondition: a common axis meets it.
 template<class T> HAMILTON_INLINE constexpr quaternion<T> axis_angle_quaternion(const vec3<T>& axis, const T& angle) {

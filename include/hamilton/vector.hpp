@@ -102,7 +102,7 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr vec3<T> normalize_uncom
   const T n = norm(s);
   return {s.x / n, s.y / n, s.z / n};
 }
-// a / |a|: the plain formula where plain_norm applies (the same bits), the rest apart.
+// a / |a|: the plain formula where |a|² is in the plain range (the same bits), the rest apart.
 template<class T> HAMILTON_INLINE constexpr vec3<T> unchecked_normalize(const vec3<T>& a) {
   const T s = plain_sum_of_squares(a.x, a.y, a.z);
   if (is_plain_sum(s)) [[likely]] {

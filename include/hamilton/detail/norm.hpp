@@ -60,25 +60,16 @@ template<class T, class... U> HAMILTON_INLINE constexpr T plain_sum_of_squares(c
   return sum_of_squares(a, T(rest)...);
 }
 
-// The common case of the norm, one test and no scaling: √s for a sum of squares s in the plain
-// range (is_plain_sum; in constant evaluation exactly 1, with no square root, where s is 1: the
-// same bits, about 60 Clang steps fewer); 0 otherwise (zero, tiny, huge, inf or NaN), where the
-// caller takes its uncommon path. plain_norm takes the two to four components.
-template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s);
-// √s for an s that passed is_plain_sum (finite, positive, normal): for float and double the
-// square root with no test left (sqrt_of_positive: the same value as math::sqrt there), so
-// that the callers' common path has the one range test.
+// The common case of a norm, one test and no scaling: a caller tests is_plain_sum(s) for its
+// sum of squares s (plain_sum_of_squares) and, where it holds, takes root_of_plain_sum(s); else
+// (zero, tiny, huge, inf or NaN) its uncommon path. The root needs no test of its own, s being
+// finite, positive and normal: for float and double sqrt_of_positive (math::sqrt's value there),
+// and in constant evaluation exactly 1, with no square root, where s is 1 (the same bits, about
+// 60 Clang steps fewer).
 template<class T> HAMILTON_INLINE constexpr T root_of_plain_sum(const T& s) {
   if (__builtin_is_constant_evaluated() && s == T(1)) return s;
   if constexpr (is_ieee_scalar<T>) return math::detail::sqrt_of_positive(s);
   else return math::sqrt(s);
-}
-template<class T> HAMILTON_INLINE constexpr T plain_root_of(const T& s) {
-  if (!is_plain_sum(s)) return T(0);
-  return root_of_plain_sum(s);
-}
-template<class T, class... U> HAMILTON_INLINE constexpr T plain_norm(const T& a, const U&... rest) {
-  return plain_root_of(plain_sum_of_squares(a, rest...));
 }
 
 // The uncommon cases of the norm: an infinite component gives +inf, else a NaN gives NaN, with
@@ -99,11 +90,11 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr T norm_of_uncommon(cons
   return fp::scale_by_power_of_two(math::sqrt(sum_of_squares(sa, sb, sc, sd)), -shift);
 }
 
-// |q| = √(a² + b² + c² + d²), without overflow or underflow: plain_norm where it applies, else
-// the uncommon cases (+inf for an infinite component, else NaN for a NaN).
+// |q| = √(a² + b² + c² + d²), without overflow or underflow: the plain root where |q|² is in the
+// plain range, else the uncommon cases (+inf for an infinite component, else NaN for a NaN).
 template<class T> HAMILTON_INLINE constexpr T norm_of(const T& a, const T& b, const T& c, const T& d) {
-  const T n = plain_norm(a, b, c, d);
-  return n > T(0) ? n : norm_of_uncommon(a, b, c, d);
+  const T s = plain_sum_of_squares(a, b, c, d);
+  return is_plain_sum(s) ? root_of_plain_sum(s) : norm_of_uncommon(a, b, c, d);
 }
 
 // ±1 for ±inf, ±0 (the sign of c) for anything else: a component of the direction of an

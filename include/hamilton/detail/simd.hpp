@@ -75,6 +75,10 @@ template<class V, class Q> HAMILTON_INLINE inline void simd4_of(const Q& q, V& v
 template<class V, class M> HAMILTON_INLINE inline V flip(const V& v, const M& m) {
   return __builtin_bit_cast(V, __builtin_bit_cast(M, v) ^ m);
 }
+// The four lanes i of m's integer vector, as the floating vector V.
+template<class V, int i0, int i1, int i2, int i3, class M> HAMILTON_INLINE inline V lanes(const M& m) {
+  return __builtin_bit_cast(V, __builtin_shufflevector(m, m, i0, i1, i2, i3));
+}
 struct no_finish {
   template<class V> HAMILTON_INLINE const V& operator()(const V& v) const { return v; }
 };
@@ -117,16 +121,10 @@ HAMILTON_INLINE inline Q simd_product(const Q& p, const Q& q, const F& finish = 
     M a = __builtin_bit_cast(M, q);
     if constexpr (conjugate_q) a = a ^ M{0, s, s, s};
     const M b = __builtin_bit_cast(M, p);
-    auto lanes = [](const M& m, auto... i) { return __builtin_bit_cast(V, __builtin_shufflevector(m, m, decltype(i)::value...)); };
-    using std::integral_constant;
-    using i0 = integral_constant<int, 0>;
-    using i1 = integral_constant<int, 1>;
-    using i2 = integral_constant<int, 2>;
-    using i3 = integral_constant<int, 3>;
-    const V first = lanes(b, i0{}, i0{}, i0{}, i0{}) * __builtin_bit_cast(V, a) +
-                    flip(lanes(b, i2{}, i2{}, i2{}, i2{}) * lanes(a, i2{}, i3{}, i0{}, i1{}), M{s, 0, 0, s});
-    const V second = flip(lanes(b, i1{}, i1{}, i1{}, i1{}) * lanes(a, i1{}, i0{}, i3{}, i2{}), M{s, 0, s, 0}) +
-                     flip(lanes(b, i3{}, i3{}, i3{}, i3{}) * lanes(a, i3{}, i2{}, i1{}, i0{}), M{s, s, 0, 0});
+    const V first = lanes<V, 0, 0, 0, 0>(b) * __builtin_bit_cast(V, a) +
+                    flip(lanes<V, 2, 2, 2, 2>(b) * lanes<V, 2, 3, 0, 1>(a), M{s, 0, 0, s});
+    const V second = flip(lanes<V, 1, 1, 1, 1>(b) * lanes<V, 1, 0, 3, 2>(a), M{s, 0, s, 0}) +
+                     flip(lanes<V, 3, 3, 3, 3>(b) * lanes<V, 3, 2, 1, 0>(a), M{s, s, 0, 0});
     return __builtin_bit_cast(Q, finish(V(first + second)));
   }
 }
