@@ -3,6 +3,7 @@
 #include <hamilton.hpp>
 
 #include <concepts>
+#include <span>
 
 #include "suite.hpp"
 
