@@ -5,6 +5,7 @@
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"
 #include "hamilton/config.hpp"
+#include "hamilton/constructions.hpp"
 #include "hamilton/functions.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"
@@ -12,4 +13,5 @@
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
+#include "hamilton/rotation_vector.hpp"
 #include "hamilton/vector.hpp"

@@ -64,6 +64,9 @@ hamilton_add_property_test(hamilton_test_cgal cgal.cpp LIBRARIES CGAL::CGAL)
 hamilton_add_property_test(hamilton_test_integer integer.cpp)
 hamilton_add_property_test(hamilton_test_preconditions preconditions.cpp)
 
+# The rotation toolkit (from_two_vectors, rotation vectors, swing_twist) against long double and Eigen
+hamilton_add_property_test(hamilton_test_toolkit toolkit.cpp LIBRARIES Eigen3::Eigen)
+
 # MPFR and GMP as one target
 add_library(hamilton_test_mpfr INTERFACE)
 target_include_directories(hamilton_test_mpfr INTERFACE ${HAMILTON_MPFR_INCLUDE})

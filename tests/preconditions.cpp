@@ -17,11 +17,13 @@
 
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
+#include <hamilton/constructions.hpp>
 #include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rational.hpp>
 #include <hamilton/rotation.hpp>
+#include <hamilton/rotation_vector.hpp>
 
 #include "support/generators.hpp"
 #include "support/precondition_counter.hpp"
@@ -462,6 +464,63 @@ template<class F> void rotate_of_a_nan_is_nan() {
   RC_ASSERT(counter.count() == 0);
 }
 
+// The toolkit's preconditions: from_two_vectors and swing_twist take finite, non-zero vectors
+// (a zero, infinite or NaN one: one handler call, NaN components), to_rotation_vector a unit
+// quaternion, from_rotation_vector a vector of finite length (a NaN or infinite component: one
+// call, NaN components); the try_ forms return nullopt where the precondition fails and the
+// plain form's bits elsewhere.
+template<class F> rc::Gen<vec3<F>> bad_vector() {
+  constexpr F inf = std::numeric_limits<F>::infinity();
+  return rc::gen::weightedOneOf<vec3<F>>({{2, signed_zero_vec3<F>()}, {1, vec3_with_a_nan<F>()},
+                                           {1, rc::gen::just(vec3<F>{F(1), -inf, F(0)})}});
+}
+template<class F> void from_two_vectors_of_a_bad_vector_calls_the_handler_once() {
+  const vec3<F> good = *hamilton_test::scaled_vec3<F>(range<F>), bad = *bad_vector<F>();
+  const bool first = *rc::gen::arbitrary<bool>();
+  const vec3<F> u = first ? bad : good, v = first ? good : bad;
+  precondition_counter counter;
+  const quaternion<F> q = from_two_vectors(u, v);
+  RC_LOG() << "from_two_vectors(" << u << ", " << v << ") = " << q << '\n';
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "from_two_vectors: u or v is zero, infinite or NaN"));
+  RC_ASSERT(all_nan(q));
+  RC_ASSERT(!try_from_two_vectors(u, v).has_value());
+  RC_ASSERT(counter.count() == 0);
+}
+template<class F> void try_from_two_vectors_is_from_two_vectors_for_good_vectors() {
+  const vec3<F> u = *hamilton_test::scaled_vec3<F>(range<F>), v = *hamilton_test::scaled_vec3<F>(range<F>);
+  precondition_counter counter;
+  const std::optional<quaternion<F>> t = try_from_two_vectors(u, v);
+  RC_ASSERT(t.has_value());
+  RC_ASSERT(same_bits(*t, from_two_vectors(u, v)));
+  RC_ASSERT(counter.count() == 0);
+}
+template<class F> void swing_twist_about_a_bad_axis_calls_the_handler_once() {
+  const quaternion<F> q = *unit_quaternion<F>();
+  const vec3<F> axis = *bad_vector<F>();
+  precondition_counter counter;
+  const hamilton::swing_twist_decomposition<F> st = swing_twist(q, axis);
+  RC_ASSERT(counter.count() == 1);
+  RC_ASSERT(contains(counter.last(), "swing_twist: the axis is zero, infinite or NaN"));
+  RC_ASSERT(all_nan(st.swing) && all_nan(st.twist));
+}
+template<class F> void rotation_vectors_check_their_preconditions() {
+  precondition_counter counter;
+  (void)to_rotation_vector(*unit_quaternion<F>());
+  (void)from_rotation_vector(*hamilton_test::scaled_vec3<F>(range<F>));
+  RC_ASSERT(counter.take() == 0);
+  (void)to_rotation_vector(*non_unit_quaternion<F>());
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "to_rotation_vector: q is not a unit quaternion"));
+  const vec3<F> bad = *rc::gen::weightedOneOf<vec3<F>>({{1, vec3_with_a_nan<F>()},
+                                                       {1, rc::gen::just(vec3<F>{F(0), std::numeric_limits<F>::infinity(), F(1)})}});
+  const quaternion<F> q = from_rotation_vector(bad);
+  RC_LOG() << "from_rotation_vector(" << bad << ") = " << q << '\n';
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "from_rotation_vector: |r| is not finite"));
+  RC_ASSERT(all_nan(q));
+}
+
 }  // namespace
 
 HAMILTON_BOTH_TYPES("normalize(zero quaternion, zeros of either sign) calls the handler once and returns",
@@ -482,6 +541,14 @@ HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; wi
 HAMILTON_BOTH_TYPES("slerp with a NaN in p, q or t is all NaN, but exactly p at t = 0 and q at t = 1; no handler call",
                     slerp_of_a_nan_is_nan)
 HAMILTON_BOTH_TYPES("rotate(q, v) with a NaN in q or v is NaN in every component, no handler call", rotate_of_a_nan_is_nan)
+HAMILTON_BOTH_TYPES("from_two_vectors with a zero, infinite or NaN vector calls the handler once and is NaN; try_from_two_vectors is nullopt",
+                    from_two_vectors_of_a_bad_vector_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("try_from_two_vectors(u, v) == from_two_vectors(u, v) bit for bit for finite non-zero u and v, no handler call",
+                    try_from_two_vectors_is_from_two_vectors_for_good_vectors)
+HAMILTON_BOTH_TYPES("swing_twist about a zero, infinite or NaN axis calls the handler once and gives NaN parts",
+                    swing_twist_about_a_bad_axis_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("to_rotation_vector of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",
+                    rotation_vectors_check_their_preconditions)
 
 // Infinite components at run time, after C's Annex G (the same values proofs/user_contract.cpp
 // proves at compile time): the direction of the infinite components for normalize, 0 for the

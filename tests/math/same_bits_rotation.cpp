@@ -1,7 +1,7 @@
 // tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
 // compile time and at run time: rotation matrices from an axis and an angle (the first 360
 // entries one degree apart), quaternion and complex products, rotate, slerp, normalize,
-// to_axis_angle
+// to_axis_angle, and the toolkit's from_two_vectors, rotation vectors and swing_twist
 // (1024-entry constexpr tables against the same calls on opaque inputs).
 #include "same_bits.hpp"
 
@@ -162,6 +162,71 @@ template<class F> struct axis_angle_case {
   static constexpr std::array<F, table_size> b{};
   static constexpr hamilton::axis_angle<F> f(const quaternion<F>& q, F) { return to_axis_angle(q); }
 };
+// The toolkit. from_two_vectors: v unrelated to u, or ±u scaled and nudged by 2^-k of |u| (nearly
+// parallel and nearly opposite), or exactly opposite
+template<class F> constexpr std::array<vec3<F>, table_size> second_vectors(const std::array<vec3<F>, table_size>& u, std::uint64_t seed) {
+  std::array<vec3<F>, table_size> v = vectors<F>(seed);
+  rng r{seed + 1};
+  for (std::size_t i = 0; i < table_size; ++i) {
+    const F s = i % 2 ? F(-3) : F(0.5);
+    if (i % 4 == 1) {
+      const F e = same_bits::random_exponent<F>(r, -60, -4);
+      v[i] = {u[i].x * s + e, u[i].y * s - e, u[i].z * s + e / 2};
+    } else if (i % 8 == 3) {
+      v[i] = u[i] * s;
+    }
+  }
+  return v;
+}
+template<class F> struct two_vectors_case {
+  using scalar = F;
+  static constexpr std::array<vec3<F>, table_size> a = vectors<F>(58);
+  static constexpr std::array<vec3<F>, table_size> b = second_vectors<F>(a, 59);
+  static constexpr quaternion<F> f(const vec3<F>& u, const vec3<F>& v) { return from_two_vectors(u, v); }
+};
+// Rotation vectors: directions times angles, one in four tiny (below the series' bound)
+template<class F> constexpr std::array<vec3<F>, table_size> rotation_vectors(std::uint64_t seed) {
+  std::array<vec3<F>, table_size> v = vectors<F>(seed);
+  const std::array<F, table_size> t = angles<F>(seed + 1);
+  rng r{seed + 2};
+  for (std::size_t i = 0; i < table_size; ++i) {
+    const F m = i % 4 == 1 ? same_bits::random_exponent<F>(r, -40, -8) : t[i];
+    v[i] = normalize(v[i]) * m;
+  }
+  v[0] = {F(0), F(0), F(0)};
+  return v;
+}
+template<class F> struct from_rotation_vector_case {
+  using scalar = F;
+  static constexpr std::array<vec3<F>, table_size> a = rotation_vectors<F>(60);
+  static constexpr std::array<F, table_size> b{};
+  static constexpr quaternion<F> f(const vec3<F>& r, F) { return from_rotation_vector(r); }
+};
+template<class F> struct to_rotation_vector_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = [] {
+    std::array<quaternion<F>, table_size> v = axis_angle_inputs<F>(62);
+    const std::array<vec3<F>, table_size> r = rotation_vectors<F>(63);
+    for (std::size_t i = 16; i < table_size; i += 4) v[i] = from_rotation_vector(r[i]);  // near the identity too
+    return v;
+  }();
+  static constexpr std::array<F, table_size> b{};
+  static constexpr vec3<F> f(const quaternion<F>& q, F) { return to_rotation_vector(q); }
+};
+template<class F> struct swing_twist_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = [] {
+    std::array<quaternion<F>, table_size> v = unit_quaternions<F>(64);
+    v[0] = {F(0), F(0.6), F(0.8), F(0)};  // no twist about z: the identity
+    return v;
+  }();
+  static constexpr std::array<vec3<F>, table_size> b = [] {
+    std::array<vec3<F>, table_size> v = vectors<F>(65);
+    v[0] = {F(0), F(0), F(2)};
+    return v;
+  }();
+  static constexpr hamilton::swing_twist_decomposition<F> f(const quaternion<F>& q, const vec3<F>& axis) { return swing_twist(q, axis); }
+};
 }  // namespace
 
 TEST_CASE("rotation table double: to_matrix(from_axis_angle(axis, angle)) at compile time equals run time bit for bit") {
@@ -223,4 +288,28 @@ TEST_CASE("to_axis_angle double: the compile-time table equals the run-time call
 }
 TEST_CASE("to_axis_angle float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<axis_angle_case<float>>() == 0);
+}
+TEST_CASE("from_two_vectors double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<two_vectors_case<double>>() == 0);
+}
+TEST_CASE("from_two_vectors float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<two_vectors_case<float>>() == 0);
+}
+TEST_CASE("from_rotation_vector double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_rotation_vector_case<double>>() == 0);
+}
+TEST_CASE("from_rotation_vector float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_rotation_vector_case<float>>() == 0);
+}
+TEST_CASE("to_rotation_vector double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<to_rotation_vector_case<double>>() == 0);
+}
+TEST_CASE("to_rotation_vector float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<to_rotation_vector_case<float>>() == 0);
+}
+TEST_CASE("swing_twist double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<swing_twist_case<double>>() == 0);
+}
+TEST_CASE("swing_twist float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<swing_twist_case<float>>() == 0);
 }

@@ -1,0 +1,101 @@
+// hamilton/constructions.hpp: rotations made from vectors (the shortest arc from one direction to
+// another) and taken apart about an axis (swing and twist). Layer 7: includes quaternion.hpp,
+// vector.hpp and axis_angle.hpp.
+#pragma once
+
+#include <optional>
+
+#include "axis_angle.hpp"
+#include "concepts.hpp"
+#include "detail/norm.hpp"
+#include "detail/scalar.hpp"
+#include "math/sqrt.hpp"
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace hamilton {
+namespace detail {
+// A unit vector perpendicular to the unit vector a: a × e normalized, e the coordinate axis of a's
+// smallest component in magnitude (the first of equal ones), so that |a × e| ≥ √(2/3).
+template<class T> constexpr vec3<T> perpendicular_of_unit(const vec3<T>& a) {
+  const T ax = absolute(a.x), ay = absolute(a.y), az = absolute(a.z);
+  const vec3<T> p = ax <= ay && ax <= az ? vec3<T>{T(0), a.z, T(T(0) - a.y)}   // a × (1, 0, 0), with +0 for 0
+                    : ay <= az           ? vec3<T>{T(T(0) - a.z), T(0), a.x}   // a × (0, 1, 0)
+                                         : vec3<T>{a.y, T(T(0) - a.x), T(0)};  // a × (0, 0, 1)
+  return unchecked_normalize(p);
+}
+
+// The shortest-arc rotation from the unit vector a to the unit vector b, by θ = angle(a, b) about
+// a × b: with h = a + b and d = a − b, |h| = 2 cos(θ/2) and |d| = 2 sin(θ/2), each with an absolute
+// error of a few eps for every θ (where one of them is small, its vector is a difference of nearly
+// equal components, exact by Sterbenz), so q = (|h|, |d| n)/√(|h|² + |d|²) with n the unit axis.
+// The axis a × b is formed as a × h when |h| ≤ |d| (nearly opposite vectors) and as d × a
+// otherwise (nearly parallel ones): the product with the short, exact difference, accurate to a
+// few eps relative to |h| or |d|. It is then made perpendicular to a by two Gram–Schmidt steps
+// (Kahan's "twice is enough", in Parlett, "The Symmetric Eigenvalue Problem", 1980), so that even an axis that is
+// only rounding (b = −a but for an ulp of length) is a perpendicular of a, for which the half turn
+// takes a to b within those few eps. If it is zero (b = ±a exactly, or a product that cancelled),
+// perpendicular_of_unit(a): the half turn about it for b = −a, nothing for b = a (|d| = 0).
+template<class T> constexpr quaternion<T> unit_vectors_rotation(const vec3<T>& a, const vec3<T>& b) {
+  const vec3<T> h = a + b, d = a - b;
+  const T nh = norm(h), nd = norm(d);
+  vec3<T> c = nh <= nd ? cross(a, h) : cross(d, a);
+  c = c - a * dot(c, a);
+  c = c - a * dot(c, a);
+  const vec3<T> n = is_zero(c) ? perpendicular_of_unit(a) : unchecked_normalize(c);
+  const T r = T(1) / math::sqrt(nh * nh + nd * nd), s = nd * r;
+  return {T(nh * r), T(n.x * s), T(n.y * s), T(n.z * s)};
+}
+}  // namespace detail
+
+/** The rotation by the smallest angle that takes the direction of u to that of v: by
+ *  θ = angle(u, v) in [0, π] about u × v, a unit quaternion (Eigen's `setFromTwoVectors`, GLM's
+ *  `rotation`). Any non-zero lengths, huge and subnormal ones too (u and v are normalized first).
+ *  Robust where u × v is small: for nearly parallel and nearly opposite vectors the half angle's
+ *  cosine and sine are |û + v̂|/2 and |û − v̂|/2, accurate to a few eps, and the axis is made
+ *  perpendicular to û, so that rotate(q, û) == v̂ within a few eps for every pair (see
+ *  detail::unit_vectors_rotation). For exactly opposite directions (v̂ = −û), where every
+ *  perpendicular axis is a shortest arc, the axis is the deterministic û × e normalized, e the
+ *  coordinate axis of û's smallest component in magnitude (the first of equal ones):
+ *  `from_two_vectors(x, -x)` is the half turn about x × y = z, the quaternion k.
+ *  Precondition: u and v are finite and not zero (if a handler returns: NaN components);
+ *  `try_from_two_vectors` is the checked form. */
+template<real_field_scalar T> constexpr quaternion<T> from_two_vectors(const vec3<T>& u, const vec3<T>& v) {
+  if (!HAMILTON_CHECK(detail::is_direction(u) && detail::is_direction(v), "from_two_vectors: u or v is zero, infinite or NaN"))
+    return detail::all_nan<T>();
+  return detail::unit_vectors_rotation(detail::unchecked_normalize(u), detail::unchecked_normalize(v));
+}
+/** from_two_vectors(u, v), or nullopt when u or v is zero, infinite or NaN. */
+template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_two_vectors(const vec3<T>& u, const vec3<T>& v) {
+  if (!(detail::is_direction(u) && detail::is_direction(v))) return std::nullopt;
+  return detail::unit_vectors_rotation(detail::unchecked_normalize(u), detail::unchecked_normalize(v));
+}
+
+/** The parts of a rotation about an axis: q == swing * twist, twist a rotation about the axis and
+ *  swing one about an axis perpendicular to it. */
+template<class T>
+struct swing_twist_decomposition {
+  quaternion<T> swing;
+  quaternion<T> twist;
+};
+
+/** q = swing · twist with twist the rotation of q about `axis` (its component along it: twist =
+ *  (w, (v·â) â)/|(w, (v·â) â)|, â = axis/|axis|) and swing = q · conj(twist), whose vector part is
+ *  perpendicular to â (exactly, but for rounding: its dot product with â is w(v·â) − w(v·â)).
+ *  Where the twist angle is undefined (w = 0 and v ⟂ â: a half turn about a perpendicular axis)
+ *  twist is the identity and swing is q. For a unit q both parts are unit and swing · twist is q
+ *  within a few eps; the twist's w may be negative (it is q's own, the sign not changed).
+ *  Precondition: axis is finite and not zero (if a handler returns: NaN components). */
+template<real_field_scalar T>
+constexpr swing_twist_decomposition<T> swing_twist(const quaternion<T>& q, const vec3<T>& axis) {
+  if (!HAMILTON_CHECK(detail::is_direction(axis), "swing_twist: the axis is zero, infinite or NaN"))
+    return {detail::all_nan<T>(), detail::all_nan<T>()};
+  const vec3<T> a = detail::unchecked_normalize(axis);
+  const T p = dot(vec(q), a);
+  const quaternion<T> t{q.w, T(a.x * p), T(a.y * p), T(a.z * p)};
+  if (detail::is_zero(t)) return {q, quaternion<T>::identity()};
+  const quaternion<T> twist = detail::unchecked_normalize(t);
+  return {q * conjugate(twist), twist};
+}
+
+}  // namespace hamilton

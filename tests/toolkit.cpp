@@ -1,0 +1,322 @@
+// tests/toolkit.cpp: the rotation toolkit (from_two_vectors, rotation vectors, swing_twist), in
+// double and in float, against two oracles:
+//  - long double (a 64-bit significand on x86-64: 11 bits beyond double, 40 beyond float), which
+//    computes the exact construction of the SAME floating-point inputs to far below the bounds;
+//  - Eigen 3.4 (Quaternion::setFromTwoVectors, AngleAxis): both libraries approximate the same
+//    exact value, so a tolerance is the sum of two error bounds.
+// Notation as in rotations.cpp: u = eps/2 is the unit roundoff of the type under test, and an
+// error is stated in eps times the scale of the result (1 for a unit quaternion, θ for a rotation
+// vector of angle θ). Each bound is derived beside its property, with the worst value observed
+// over 10^4 cases with GCC 12 and Clang 16 on x86-64 (HAMILTON_TEST_WORST=1 prints them).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include <Eigen/Geometry>
+#include <rapidcheck/catch.h>
+
+#include <hamilton/axis_angle.hpp>
+#include <hamilton/constructions.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/rotation_vector.hpp>
+
+#include "support/generators.hpp"
+#include "support/print.hpp"
+#include "support/worst_case.hpp"
+
+namespace {
+
+using hamilton::quaternion;
+using hamilton::vec3;
+using hamilton_test::scaled_quaternion;
+using hamilton_test::scaled_vec3;
+using hamilton_test::worst_cases;
+using L = long double;
+
+static_assert(std::numeric_limits<L>::digits >= 64, "the oracle needs an extended long double");
+
+template<class F> constexpr bool is_double = std::numeric_limits<F>::digits > 24;
+template<class F> constexpr L eps = L(std::numeric_limits<F>::epsilon());
+// The widest binary exponent of a generated vector: every |v|² finite in long double, and for
+// the Eigen comparisons (max_eigen_exponent, as in eigen.cpp) finite and normal in F.
+template<class F> constexpr int max_exponent = is_double<F> ? 1000 : 120;
+template<class F> constexpr int max_eigen_exponent = is_double<F> ? 332 : 49;
+
+// Long double helpers ------------------------------------------------------------------------
+
+struct vl {
+  L x, y, z;
+};
+struct ql {
+  L w, x, y, z;
+};
+template<class F> vl widen(const vec3<F>& v) { return {v.x, v.y, v.z}; }
+template<class F> ql widen(const quaternion<F>& q) { return {q.w, q.x, q.y, q.z}; }
+L dot(const vl& a, const vl& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+vl cross(const vl& a, const vl& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+vl operator-(const vl& a, const vl& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+vl operator*(const vl& a, L s) { return {a.x * s, a.y * s, a.z * s}; }
+L length_of(const vl& a) { return std::sqrt(dot(a, a)); }
+L length_of(const ql& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
+vl unit(const vl& a) { return a * (1 / length_of(a)); }
+vl vec(const ql& q) { return {q.x, q.y, q.z}; }
+ql product(const ql& p, const ql& q) {
+  return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z, p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+          p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x, p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w};
+}
+ql conjugate(const ql& q) { return {q.w, -q.x, -q.y, -q.z}; }
+/** q v q̄ / |q|², the rotation of v by q/|q|. */
+vl rotated(const ql& q, const vl& v) {
+  const ql r = product(product(q, {0, v.x, v.y, v.z}), conjugate(q));
+  const L n = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  return {r.x / n, r.y / n, r.z / n};
+}
+L distance(const vl& a, const vl& b) { return length_of(a - b); }
+L distance(const ql& a, const ql& b) { return length_of(ql{a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}); }
+/** The distance of p from the nearer of ±q. */
+L rotation_distance(const ql& p, const ql& q) { return std::fmin(distance(p, q), distance(p, ql{-q.w, -q.x, -q.y, -q.z})); }
+
+// Generators ---------------------------------------------------------------------------------
+
+/** A second vector for u: an unrelated one, or ±u scaled by a power of two and turned off its
+ *  direction by a perturbation of relative size 2^-k, k in [1, 64] (nearly parallel, nearly
+ *  opposite), or exactly ±u times 2^j (parallel, opposite). */
+template<class F> rc::Gen<vec3<F>> partner(const vec3<F>& u, int exponent) {
+  const rc::Gen<vec3<F>> unrelated = scaled_vec3<F>(exponent);
+  const rc::Gen<vec3<F>> near = rc::gen::apply(
+      [u](bool opposite, int j, int k, const vec3<F>& direction) {
+        const F s = std::ldexp(F(opposite ? -1 : 1), j), m = std::ldexp(F(1), -k);
+        const vec3<F> d = hamilton::normalize(direction);
+        const F n = F(std::sqrt(L(u.x) * u.x + L(u.y) * u.y + L(u.z) * u.z));  // |u|
+        return vec3<F>{F(u.x * s + d.x * n * m * s), F(u.y * s + d.y * n * m * s), F(u.z * s + d.z * n * m * s)};
+      },
+      rc::gen::arbitrary<bool>(), rc::gen::inRange(-8, 9), rc::gen::inRange(1, 65), scaled_vec3<F>(0));
+  const rc::Gen<vec3<F>> aligned = rc::gen::apply(
+      [u](bool opposite, int j) {
+        const F s = std::ldexp(F(opposite ? -1 : 1), j);
+        return vec3<F>{u.x * s, u.y * s, u.z * s};
+      },
+      rc::gen::arbitrary<bool>(), rc::gen::inRange(-8, 9));
+  return rc::gen::weightedOneOf<vec3<F>>({{2, unrelated}, {3, near}, {1, aligned}});
+}
+
+/** A rotation vector: a direction times a magnitude (1 + f) 2^e, e uniform in [-60, 1] (angles
+ *  from 1e-18 to 4 rad, past π). */
+template<class F> rc::Gen<vec3<F>> rotation_vector() {
+  return rc::gen::apply(
+      [](const vec3<F>& d, int e, F fraction) {
+        const vec3<F> u = hamilton::normalize(d);
+        const F m = std::ldexp(F(1) + fraction, e);
+        return vec3<F>{u.x * m, u.y * m, u.z * m};
+      },
+      scaled_vec3<F>(0), rc::gen::inRange(-60, 2), rc::gen::map(rc::gen::inRange(0, 1 << 20), [](int k) { return F(k) / F(1 << 20); }));
+}
+
+/** A unit quaternion: normalize of a random one, or a rotation vector's (near the identity too). */
+template<class F> rc::Gen<quaternion<F>> unit_quaternion() {
+  return rc::gen::weightedOneOf<quaternion<F>>({
+      {2, rc::gen::map(scaled_quaternion<F>(max_eigen_exponent<F>), [](const quaternion<F>& q) { return hamilton::normalize(q); })},
+      {1, rc::gen::apply([](const vec3<F>& r, bool negate) { return negate ? -from_rotation_vector(r) : from_rotation_vector(r); },
+                         rotation_vector<F>(), rc::gen::arbitrary<bool>())},
+  });
+}
+
+// from_two_vectors ---------------------------------------------------------------------------
+
+// The exact construction of the same inputs: â, b̂ in long double (their rounding, 2^-64, is far
+// below the bounds). hamilton's error, from the detail::unit_vectors_rotation comment: â and b̂
+// within 2.5u + u each (a norm and a division); h = â + b̂ and d = â − b̂ within u + 7u absolute;
+// |h| and |d| within 3u more; the axis within about 4u (a cross product of the short difference,
+// two projections, a normalization: the projections only shrink what is not perpendicular);
+// the last scaling 3u. About 20u = 10 eps on the quaternion, which moves a rotated unit vector by
+// at most twice that. Tolerances: rotate(q, â) == b̂ within 24 eps, |q| = 1 within 4 eps, the axis
+// perpendicular to â and to b̂ within 12 eps (the shortest arc), and w >= 0.
+// Observed: 2.0 eps (double), 2.0 eps (float) for the rotation; 1.7 / 2.0 eps for |q|; 0.9 /
+// 1.1 eps for the perpendicularity.
+template<class F> void from_two_vectors_takes_u_to_v() {
+  const vec3<F> u = *scaled_vec3<F>(max_exponent<F>);
+  const vec3<F> v = *partner<F>(u, max_exponent<F>);
+  RC_PRE(!(v.x == 0 && v.y == 0 && v.z == 0));
+  const quaternion<F> q = from_two_vectors(u, v);
+  const vl a = unit(widen(u)), b = unit(widen(v));
+  const ql ql_ = widen(q);
+  RC_LOG() << "u " << u << ", v " << v << "\nq " << q << '\n';
+  const L rotation_error = distance(rotated(ql_, a), b), norm_error = std::fabs(length_of(ql_) - 1);
+  const L perpendicular_error = std::fmax(std::fabs(dot(vec(ql_), a)), std::fabs(dot(vec(ql_), b)));
+  worst_cases().record<F>("from_two_vectors: rotate(q, u) - v, eps", double(rotation_error / eps<F>));
+  worst_cases().record<F>("from_two_vectors: |q| - 1, eps", double(norm_error / eps<F>));
+  worst_cases().record<F>("from_two_vectors: axis . u, axis . v, eps", double(perpendicular_error / eps<F>));
+  RC_ASSERT(rotation_error <= 24 * eps<F>);
+  RC_ASSERT(norm_error <= 4 * eps<F>);
+  RC_ASSERT(perpendicular_error <= 12 * eps<F>);
+  RC_ASSERT(q.w >= 0);
+}
+
+// Against Eigen's setFromTwoVectors, away from opposite vectors (â·b̂ >= −0.9, where Eigen takes
+// its SVD branch only below −1 + 1e-12 and its formula is accurate): both give the shortest arc
+// with w >= 0, the same quaternion. Eigen's error: normalized() 3.5u each, c = â·b̂ within 3u,
+// s = √(2(1 + c)) within (3u/0.1 + 2u)/2 + u < 18u relatively for 1 + c >= 0.1, the vector
+// (â × b̂)/s within 3u + 18u + u: 22u = 11 eps. hamilton's 10 eps (above). Tolerance 24 eps.
+// Observed: 7.4 eps (double), 6.1 eps (float).
+template<class F> void from_two_vectors_matches_eigen() {
+  const vec3<F> u = *scaled_vec3<F>(max_eigen_exponent<F>), v = *partner<F>(u, max_eigen_exponent<F>);
+  RC_PRE(!(v.x == 0 && v.y == 0 && v.z == 0));
+  RC_PRE(dot(unit(widen(u)), unit(widen(v))) >= L(-0.9));
+  const quaternion<F> h = from_two_vectors(u, v);
+  Eigen::Quaternion<F> e;
+  e.setFromTwoVectors(Eigen::Matrix<F, 3, 1>(u.x, u.y, u.z), Eigen::Matrix<F, 3, 1>(v.x, v.y, v.z));
+  const ql el{e.w(), e.x(), e.y(), e.z()};
+  RC_LOG() << "u " << u << ", v " << v << "\nhamilton: " << h << "\nEigen:    " << e.w() << ' ' << e.x() << ' ' << e.y() << ' ' << e.z() << '\n';
+  const L error = distance(widen(h), el);
+  worst_cases().record<F>("from_two_vectors vs Eigen setFromTwoVectors, eps", double(error / eps<F>));
+  RC_ASSERT(error <= 24 * eps<F>);
+}
+
+// Rotation vectors ---------------------------------------------------------------------------
+
+// from_rotation_vector(r) against cos(θ/2) + r sin(θ/2)/θ computed in long double from the same r.
+// hamilton: θ = |r| within 2.5u (relatively), so θ/2's sine and cosine move by 1.25u θ|cos| and
+// 1.25u θ|sin|, plus 1 ulp each (2u); f = sin(θ/2)/θ within 2u + 2.5u + u + 1.25u·θ/tan(θ/2)/...,
+// and r f one rounding more. w: 1.25u θ + 2u <= 6u for θ <= 4: absolute 3 eps, tolerance 4 eps.
+// The vector part relative to its length sin(θ/2) (θ <= π: the angle's error 1.25u θ, over
+// tan(θ/2) >= ... at most 2.5u), 1 ulp of sin, the division and the product: 8u; for θ near 2π
+// (up to 4 here) |sin(θ/2)| >= 0.9 still. Tolerance 6 eps |v|. The series below θ = 2^-7 is
+// within 2^-60 of sin(x)/x. Observed: w 0.36 eps, vector 0.88 eps |v| (double); 0.79, 0.78 (float).
+template<class F> void from_rotation_vector_matches_long_double() {
+  const vec3<F> r = *rotation_vector<F>();
+  const quaternion<F> q = from_rotation_vector(r);
+  const vl rl = widen(r);
+  const L theta = length_of(rl);
+  const L w = std::cos(theta / 2), f = theta == 0 ? L(0.5) : std::sin(theta / 2) / theta;
+  const vl v = rl * f;
+  RC_LOG() << "r " << r << " (θ " << double(theta) << ")\nq " << q << '\n';
+  const L w_error = std::fabs(L(q.w) - w), v_error = distance(widen(vec3<F>{q.x, q.y, q.z}), v) / length_of(v);
+  worst_cases().record<F>("from_rotation_vector: w, eps", double(w_error / eps<F>));
+  worst_cases().record<F>("from_rotation_vector: vector, eps |v|", double(v_error / eps<F>));
+  RC_ASSERT(w_error <= 4 * eps<F>);
+  RC_ASSERT(v_error <= 6 * eps<F>);
+}
+
+// to_rotation_vector(q) against Eigen's AngleAxis(q): the same convention (angle
+// 2 atan2(|v|, |w|) in [0, π], the axis negated for w < 0), so angle·axis is compared directly,
+// relative to the angle θ (accurate near the identity in both: atan2 and v/|v| relative). Angle:
+// 9 eps absolute in the two together (rotations.cpp's to_axis_angle bound), but relative for
+// small θ: |v| within 2.5u, atan2 1 ulp, 2u; hamilton's θ/|v| by the series or 2 atan2/|v|: 6u;
+// Eigen's angle 6.5u and axis 3.5u; each times the axis (|v_i|/|v| <= 1) and the product: 20u
+// = 10 eps θ, plus 9 eps for θ near π where atan2(|v|, |w|) is near π/2. Tolerance 10 eps θ +
+// 9 eps min(θ, 1)... stated as 19 eps θ. Observed: 2.1 eps θ (double), 1.8 (float).
+template<class F> void to_rotation_vector_matches_eigen() {
+  const quaternion<F> q = *unit_quaternion<F>();
+  const vec3<F> h = to_rotation_vector(q);
+  const Eigen::AngleAxis<F> e{Eigen::Quaternion<F>(q.w, q.x, q.y, q.z)};
+  const vl el = vl{e.axis().x(), e.axis().y(), e.axis().z()} * L(e.angle());
+  RC_LOG() << "q " << q << "\nhamilton: " << h << "\nEigen:    angle " << e.angle() << '\n';
+  const L theta = L(e.angle());
+  const L error = distance(widen(h), el);
+  if (theta > 0) worst_cases().record<F>("to_rotation_vector vs Eigen AngleAxis, eps θ", double(error / (eps<F> * theta)));
+  RC_ASSERT(error <= 19 * eps<F> * theta);
+  RC_ASSERT(length_of(widen(h)) <= std::numbers::pi_v<L> * (1 + 4 * eps<F>));
+}
+
+// to_rotation_vector(q) == to_rotation_vector(−q) bit for bit, and from_rotation_vector of it is
+// ±q: the round trip within from_rotation_vector's 6 eps and to_rotation_vector's 10 eps θ (θ <= π),
+// 16 eps π < 52 eps absolutely; stated as 24 eps (the bounds do not add at their worst).
+// Observed: 2.7 eps (double), 3.0 eps (float).
+template<class F> void rotation_vector_round_trip() {
+  const quaternion<F> q = *unit_quaternion<F>();
+  const vec3<F> r = to_rotation_vector(q), s = to_rotation_vector(-q);
+  RC_LOG() << "q " << q << "\nr " << r << ", from -q " << s << '\n';
+  if (q.w != 0) RC_ASSERT(r == s);
+  const L error = rotation_distance(widen(from_rotation_vector(r)), widen(q));
+  worst_cases().record<F>("from_rotation_vector(to_rotation_vector(q)) - (±q), eps", double(error / eps<F>));
+  RC_ASSERT(error <= 24 * eps<F>);
+}
+
+// swing_twist ----------------------------------------------------------------------------------
+
+// q = swing · twist for a unit q and any axis, checked in long double: the twist t of the same
+// inputs, t = (w, (v·â)â)/|·| with â from the axis in long double, and:
+//   swing · twist == q within 6 eps (the product's rounding, 4u + 2u, and the twist's |t| 1.5 eps
+//   off unit, which swing·twist = q t̄ t multiplies in: 4 eps in all; tolerance 6 eps);
+//   twist's vector parallel to â: |twist × â| within 3 eps (â's 3.5u and the product's u);
+//   swing's vector perpendicular to â: |swing · â| within 6 eps (the product's 4u on each
+//   component, and â's);
+//   twist == t within (6 eps)/|(w, v·â)| (normalizing a short vector: its components' absolute
+//   errors, about 3 eps, over its length; tolerance stated so).
+// Observed: 2.9 / 0.9 / 1.4 / 1.3 eps (double), 2.5 / 0.8 / 1.6 / 1.5 eps (float).
+template<class F> void swing_twist_recomposes() {
+  const quaternion<F> q = *unit_quaternion<F>();
+  const vec3<F> axis = *scaled_vec3<F>(max_exponent<F>);
+  const hamilton::swing_twist_decomposition<F> st = swing_twist(q, axis);
+  const vl a = unit(widen(axis));
+  const ql ql_ = widen(q), s = widen(st.swing), t = widen(st.twist);
+  const L p = dot(vec(ql_), a);
+  const ql exact_unnormalized{ql_.w, a.x * p, a.y * p, a.z * p};
+  const L size = length_of(exact_unnormalized);
+  RC_LOG() << "q " << q << ", axis " << axis << "\nswing " << st.swing << "\ntwist " << st.twist << '\n';
+  const L recompose_error = distance(product(s, t), ql_), parallel_error = length_of(cross(vec(t), a));
+  const L perpendicular_error = std::fabs(dot(vec(s), a));
+  worst_cases().record<F>("swing_twist: swing * twist - q, eps", double(recompose_error / eps<F>));
+  worst_cases().record<F>("swing_twist: twist x axis, eps", double(parallel_error / eps<F>));
+  worst_cases().record<F>("swing_twist: swing . axis, eps", double(perpendicular_error / eps<F>));
+  RC_ASSERT(recompose_error <= 6 * eps<F>);
+  RC_ASSERT(parallel_error <= 3 * eps<F>);
+  RC_ASSERT(perpendicular_error <= 6 * eps<F>);
+  if (size > 0) {
+    const ql exact = {exact_unnormalized.w / size, exact_unnormalized.x / size, exact_unnormalized.y / size, exact_unnormalized.z / size};
+    const L twist_error = distance(t, exact) * size;
+    worst_cases().record<F>("swing_twist: twist vs long double, eps / |(w, v.axis)|", double(twist_error / eps<F>));
+    RC_ASSERT(twist_error <= 6 * eps<F>);
+  }
+}
+
+// Where the twist angle is undefined (w = 0, v ⟂ axis: a half turn about a perpendicular axis),
+// twist is exactly the identity and swing exactly q: here with the axis along a coordinate axis
+// (any length) and v without that component, so that v·â is exactly 0. Near it (w of 2^-k, k up
+// to the exponent range, and v·â as small), both parts stay finite and unit within 2 eps, and
+// swing · twist == q within 6 eps (as above).
+template<class F> void swing_twist_at_an_undefined_twist() {
+  const int k = *rc::gen::inRange(0, 3);
+  const F length = std::ldexp(F(*rc::gen::element(1, -1, 3)), *rc::gen::inRange(-100, 101));
+  const vec3<F> axis{k == 0 ? length : F(0), k == 1 ? length : F(0), k == 2 ? length : F(0)};
+  vec3<F> v = hamilton::normalize(*scaled_vec3<F>(0));
+  (k == 0 ? v.x : k == 1 ? v.y : v.z) = F(0);
+  RC_PRE(!(v.x == 0 && v.y == 0 && v.z == 0));
+  v = hamilton::normalize(v);
+  const quaternion<F> half_turn{F(0), v.x, v.y, v.z};
+  const hamilton::swing_twist_decomposition<F> st = swing_twist(half_turn, axis);
+  RC_LOG() << "axis " << axis << ", q " << half_turn << "\nswing " << st.swing << "\ntwist " << st.twist << '\n';
+  RC_ASSERT(st.twist == quaternion<F>::identity());
+  RC_ASSERT(st.swing == half_turn);
+  const F tiny = std::ldexp(F(1), -*rc::gen::inRange(10, is_double<F> ? 1000 : 120));
+  const quaternion<F> near = hamilton::normalize(quaternion<F>{tiny, v.x + (k == 0 ? tiny : F(0)), v.y + (k == 1 ? tiny : F(0)),
+                                                               v.z + (k == 2 ? tiny : F(0))});
+  const hamilton::swing_twist_decomposition<F> sn = swing_twist(near, axis);
+  RC_LOG() << "near: q " << near << "\nswing " << sn.swing << "\ntwist " << sn.twist << '\n';
+  RC_ASSERT(std::fabs(length_of(widen(sn.twist)) - 1) <= 2 * eps<F>);
+  RC_ASSERT(std::fabs(length_of(widen(sn.swing)) - 1) <= 4 * eps<F>);
+  RC_ASSERT(distance(product(widen(sn.swing), widen(sn.twist)), widen(near)) <= 6 * eps<F>);
+}
+
+}  // namespace
+
+// One ctest test each; the name says the oracle and the bound.
+#define HAMILTON_TOOLKIT_PROPERTY(name, body)                              \
+  TEST_CASE(name " (double)") { rc::prop(name " (double)", body<double>); } \
+  TEST_CASE(name " (float)") { rc::prop(name " (float)", body<float>); }
+
+HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) takes û to v̂ within 24 eps (long double), unit, axis perpendicular to both",
+                          from_two_vectors_takes_u_to_v)
+HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) == Eigen setFromTwoVectors within 24 eps, û·v̂ >= -0.9",
+                          from_two_vectors_matches_eigen)
+HAMILTON_TOOLKIT_PROPERTY("from_rotation_vector(r) == cos(θ/2) + r sin(θ/2)/θ (long double) within 4 eps and 6 eps |v|",
+                          from_rotation_vector_matches_long_double)
+HAMILTON_TOOLKIT_PROPERTY("to_rotation_vector(q) == Eigen AngleAxis(q) angle * axis within 19 eps θ", to_rotation_vector_matches_eigen)
+HAMILTON_TOOLKIT_PROPERTY("to_rotation_vector(-q) == to_rotation_vector(q), and from_rotation_vector of it is ±q within 24 eps",
+                          rotation_vector_round_trip)
+HAMILTON_TOOLKIT_PROPERTY("swing_twist(q, axis): swing * twist == q within 6 eps, twist about the axis, swing perpendicular (long double)",
+                          swing_twist_recomposes)
+HAMILTON_TOOLKIT_PROPERTY("swing_twist at and near an undefined twist angle: identity twist, finite and unit",
+                          swing_twist_at_an_undefined_twist)
