@@ -18,6 +18,7 @@
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
 #include <hamilton/constructions.hpp>
+#include <hamilton/from_matrix.hpp>
 #include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
@@ -504,6 +505,26 @@ template<class F> void swing_twist_about_a_bad_axis_calls_the_handler_once() {
   RC_ASSERT(contains(counter.last(), "swing_twist: the axis is zero, infinite or NaN"));
   RC_ASSERT(all_nan(st.swing) && all_nan(st.twist));
 }
+// from_matrix and nearest_rotation: a matrix not near a rotation (a reflection, a scaled
+// rotation, zero, a NaN entry) calls the handler once and gives NaN; a rotation calls nothing.
+template<class F> void from_matrix_of_a_non_rotation_calls_the_handler_once() {
+  const hamilton::mat3<F> r = to_matrix(*unit_quaternion<F>());
+  precondition_counter counter;
+  (void)from_matrix(r);
+  RC_ASSERT(counter.take() == 0);
+  const int kind = *rc::gen::inRange(0, 4);
+  hamilton::mat3<F> m = kind == 0 ? r * F(-1) : kind == 1 ? r * F(2) : kind == 2 ? hamilton::mat3<F>{} : r;
+  if (kind == 3) m.m[1][2] = std::numeric_limits<F>::quiet_NaN();
+  const quaternion<F> q = from_matrix(m);
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "from_matrix: the matrix is not near a rotation"));
+  RC_ASSERT(all_nan(q));
+  const hamilton::mat3<F> n = nearest_rotation(m);
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "nearest_rotation: the matrix is not near a rotation"));
+  RC_ASSERT(std::isnan(n.m[0][0]) && std::isnan(n.m[2][2]));
+}
+
 template<class F> void rotation_vectors_check_their_preconditions() {
   precondition_counter counter;
   (void)to_rotation_vector(*unit_quaternion<F>());
@@ -547,6 +568,8 @@ HAMILTON_BOTH_TYPES("try_from_two_vectors(u, v) == from_two_vectors(u, v) bit fo
                     try_from_two_vectors_is_from_two_vectors_for_good_vectors)
 HAMILTON_BOTH_TYPES("swing_twist about a zero, infinite or NaN axis calls the handler once and gives NaN parts",
                     swing_twist_about_a_bad_axis_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("from_matrix and nearest_rotation of a reflection, 2R, zero or a NaN entry call the handler once and give NaN",
+                    from_matrix_of_a_non_rotation_calls_the_handler_once)
 HAMILTON_BOTH_TYPES("to_rotation_vector of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",
                     rotation_vectors_check_their_preconditions)
 

@@ -1,8 +1,8 @@
-// tests/toolkit.cpp: the rotation toolkit (from_two_vectors, rotation vectors, swing_twist), in
+// tests/toolkit.cpp: the rotation toolkit (from_matrix, from_two_vectors, rotation vectors, swing_twist), in
 // double and in float, against two oracles:
 //  - long double (a 64-bit significand on x86-64: 11 bits beyond double, 40 beyond float), which
 //    computes the exact construction of the SAME floating-point inputs to far below the bounds;
-//  - Eigen 3.4 (Quaternion::setFromTwoVectors, AngleAxis): both libraries approximate the same
+//  - Eigen 3.4 (Quaternion(Matrix3), setFromTwoVectors, AngleAxis): both libraries approximate the same
 //    exact value, so a tolerance is the sum of two error bounds.
 // Notation as in rotations.cpp: u = eps/2 is the unit roundoff of the type under test, and an
 // error is stated in eps times the scale of the result (1 for a unit quaternion, θ for a rotation
@@ -18,6 +18,7 @@
 
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/constructions.hpp>
+#include <hamilton/from_matrix.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_vector.hpp>
@@ -121,6 +122,117 @@ template<class F> rc::Gen<quaternion<F>> unit_quaternion() {
       {1, rc::gen::apply([](const vec3<F>& r, bool negate) { return negate ? -from_rotation_vector(r) : from_rotation_vector(r); },
                          rotation_vector<F>(), rc::gen::arbitrary<bool>())},
   });
+}
+
+// from_matrix --------------------------------------------------------------------------------
+
+/** A unit quaternion near a half turn too: from_rotation_vector of π − 2^-k about a random axis. */
+template<class F> rc::Gen<quaternion<F>> any_rotation() {
+  return rc::gen::weightedOneOf<quaternion<F>>({
+      {3, unit_quaternion<F>()},
+      {1, rc::gen::apply([](const vec3<F>& d, int k) {
+                           const vec3<F> u = hamilton::normalize(d);
+                           const F a = std::numbers::pi_v<F> - std::ldexp(F(1), -k);
+                           return from_rotation_vector(vec3<F>{u.x * a, u.y * a, u.z * a});
+                         },
+                         scaled_vec3<F>(0), rc::gen::inRange(2, is_double<F> ? 52 : 23))},
+  });
+}
+
+// from_matrix(to_matrix(q)) == ±q, the oracle q itself. to_matrix's entries are within 2 eps
+// (rotations.cpp), a drift Shepperd turns into at most about 3 eps on the quaternion (1 + tr or
+// 1 + 2r_ii − tr to 6 eps relatively, at least 1, its root and half: 3u; the off-diagonal
+// differences 4 eps over 4 × at least 1/2: 2 eps; the division and product 2u), and a
+// Newton–Schulz step, where the defect exceeds 4 eps, another eps or two. Tolerance 8 eps; w >= 0.
+// Observed: 2.9 eps (double), 2.8 eps (float).
+template<class F> void from_matrix_inverts_to_matrix() {
+  const quaternion<F> q = *any_rotation<F>();
+  const quaternion<F> back = from_matrix(to_matrix(q));
+  RC_LOG() << "q " << q << "\nfrom_matrix(to_matrix(q)) " << back << '\n';
+  const L error = rotation_distance(widen(back), widen(q));
+  worst_cases().record<F>("from_matrix(to_matrix(q)) - (±q), eps", double(error / eps<F>));
+  RC_ASSERT(error <= 8 * eps<F>);
+  RC_ASSERT(back.w >= 0);
+}
+
+// Against Eigen's Quaternion(Matrix3) (Shepperd's method too) on the same orthogonal matrix: both
+// within about 3 eps of its quaternion (above); tolerance 8 eps, as ±. Observed: 3.6 eps (double),
+// 4.2 eps (float).
+template<class F> void from_matrix_matches_eigen() {
+  const quaternion<F> q = *any_rotation<F>();
+  const hamilton::mat3<F> m = to_matrix(q);
+  Eigen::Matrix<F, 3, 3> em;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) em(i, j) = m.m[i][j];
+  const Eigen::Quaternion<F> e(em);
+  const quaternion<F> h = from_matrix(m);
+  RC_LOG() << "m " << m << "\nhamilton: " << h << "\nEigen:    " << e.w() << ' ' << e.x() << ' ' << e.y() << ' ' << e.z() << '\n';
+  const L error = rotation_distance(widen(h), ql{e.w(), e.x(), e.y(), e.z()});
+  worst_cases().record<F>("from_matrix vs Eigen Quaternion(Matrix3), eps", double(error / eps<F>));
+  RC_ASSERT(error <= 8 * eps<F>);
+}
+
+// A drifted matrix M = R S, R = to_matrix(q) and S = I + E with E symmetric, |E_ij| <= 2^-k
+// (k from 3 to the precision: a sensor's drift down to round-off): M's orthogonal polar factor is
+// R exactly (M = R S, S symmetric positive definite), so from_matrix(M) is ±q but for rounding:
+// R's 2 eps, the product's 3u relative on entries of size about 1, which move the polar factor
+// by about as much (S is well conditioned), and each Newton–Schulz step's few eps. Tolerance
+// 16 eps. Also, the nearest rotation matrix is R within the same 16 eps, entrywise.
+// Observed: 3.8 eps (double), 2.9 eps (float); the matrix 5.5 eps, 6 eps.
+template<class F> void from_matrix_of_a_drifted_matrix_is_its_nearest_rotation() {
+  const quaternion<F> q = *any_rotation<F>();
+  const int k = *rc::gen::inRange(3, std::numeric_limits<F>::digits);
+  const F size = std::ldexp(F(1), -k);
+  F e[6];
+  for (F& x : e) x = size * *rc::gen::map(rc::gen::inRange(-1024, 1025), [](int n) { return F(n) / F(1024); });
+  const hamilton::mat3<F> s{{{F(1) + e[0], e[1], e[2]}, {e[1], F(1) + e[3], e[4]}, {e[2], e[4], F(1) + e[5]}}};
+  const hamilton::mat3<F> r = to_matrix(q), m = r * s;
+  const quaternion<F> h = from_matrix(m);
+  const hamilton::mat3<F> n = nearest_rotation(m);
+  RC_LOG() << "q " << q << ", drift 2^-" << k << "\nm " << m << "\nfrom_matrix(m) " << h << '\n';
+  const L error = rotation_distance(widen(h), widen(q));
+  L matrix_error = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) matrix_error = std::fmax(matrix_error, std::fabs(L(n.m[i][j]) - L(r.m[i][j])));
+  worst_cases().record<F>("from_matrix(R S) - (±q), eps", double(error / eps<F>));
+  worst_cases().record<F>("nearest_rotation(R S) - R, eps", double(matrix_error / eps<F>));
+  RC_ASSERT(error <= 16 * eps<F>);
+  RC_ASSERT(matrix_error <= 16 * eps<F>);
+  RC_ASSERT(try_from_matrix(m).has_value());
+}
+
+// try_from_matrix refuses what is not near a rotation (det <= 0, or mᵀm more than 1/2 from I in
+// an entry), the oracle being that definition evaluated in long double: reflections −R, scaled
+// rotations c R with c² − 1 beyond ±1/2, a column stretched, singular matrices; and it is
+// from_matrix, bit for bit, on what it accepts.
+template<class F> void try_from_matrix_refuses_what_is_not_a_rotation() {
+  const hamilton::mat3<F> r = to_matrix(*unit_quaternion<F>());
+  const int kind = *rc::gen::inRange(0, 4);
+  const F c = *rc::gen::element(F(0.5), F(0.75), F(1.125), F(1.25), F(1.5), F(2));
+  hamilton::mat3<F> m = r;
+  if (kind == 0) m = r * F(-1);                                        // a reflection
+  if (kind == 1) m = r * c;                                            // scaled
+  if (kind == 2) for (int i = 0; i < 3; ++i) m.m[i][0] = r.m[i][0] * c;  // one column stretched
+  if (kind == 3) for (int i = 0; i < 3; ++i) m.m[i][2] = m.m[i][0];      // singular: two equal columns
+  L defect = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      L d = 0;
+      for (int k = 0; k < 3; ++k) d += L(m.m[k][i]) * m.m[k][j];
+      defect = std::fmax(defect, std::fabs(d - (i == j ? 1 : 0)));
+    }
+  const L det = L(m.m[0][0]) * (L(m.m[1][1]) * m.m[2][2] - L(m.m[1][2]) * m.m[2][1]) -
+                L(m.m[0][1]) * (L(m.m[1][0]) * m.m[2][2] - L(m.m[1][2]) * m.m[2][0]) +
+                L(m.m[0][2]) * (L(m.m[1][0]) * m.m[2][1] - L(m.m[1][1]) * m.m[2][0]);
+  RC_PRE((std::fabs(defect - L(0.5)) > L(0.01) && std::fabs(det) > L(0.01)) || kind == 3);  // away from the boundary
+  const bool near = defect <= L(0.5) && det > 0;
+  const std::optional<quaternion<F>> t = try_from_matrix(m);
+  RC_LOG() << "kind " << kind << ", c " << c << ", defect " << double(defect) << ", det " << double(det) << '\n';
+  RC_ASSERT(t.has_value() == near);
+  if (near) {
+    const quaternion<F> f = from_matrix(m);
+    RC_ASSERT(t->w == f.w && t->x == f.x && t->y == f.y && t->z == f.z);
+  }
 }
 
 // from_two_vectors ---------------------------------------------------------------------------
@@ -307,6 +419,13 @@ template<class F> void swing_twist_at_an_undefined_twist() {
   TEST_CASE(name " (double)") { rc::prop(name " (double)", body<double>); } \
   TEST_CASE(name " (float)") { rc::prop(name " (float)", body<float>); }
 
+HAMILTON_TOOLKIT_PROPERTY("from_matrix(to_matrix(q)) == ±q within 8 eps, w >= 0, near the identity and the half turn too",
+                          from_matrix_inverts_to_matrix)
+HAMILTON_TOOLKIT_PROPERTY("from_matrix(m) == Eigen Quaternion(m) within 8 eps (as ±q) for an orthogonal m", from_matrix_matches_eigen)
+HAMILTON_TOOLKIT_PROPERTY("from_matrix(R S), S symmetric positive definite near I: ±q of R within 16 eps, nearest_rotation R within 16 eps",
+                          from_matrix_of_a_drifted_matrix_is_its_nearest_rotation)
+HAMILTON_TOOLKIT_PROPERTY("try_from_matrix(m) is nullopt exactly when det m <= 0 or m^T m is more than 1/2 from I (long double), else from_matrix(m)",
+                          try_from_matrix_refuses_what_is_not_a_rotation)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) takes û to v̂ within 24 eps (long double), unit, axis perpendicular to both",
                           from_two_vectors_takes_u_to_v)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) == Eigen setFromTwoVectors within 24 eps, û·v̂ >= -0.9",

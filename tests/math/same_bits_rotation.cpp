@@ -1,7 +1,7 @@
 // tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
 // compile time and at run time: rotation matrices from an axis and an angle (the first 360
 // entries one degree apart), quaternion and complex products, rotate, slerp, normalize,
-// to_axis_angle, and the toolkit's from_two_vectors, rotation vectors and swing_twist
+// to_axis_angle, and the toolkit's from_matrix, from_two_vectors, rotation vectors and swing_twist
 // (1024-entry constexpr tables against the same calls on opaque inputs).
 #include "same_bits.hpp"
 
@@ -162,6 +162,27 @@ template<class F> struct axis_angle_case {
   static constexpr std::array<F, table_size> b{};
   static constexpr hamilton::axis_angle<F> f(const quaternion<F>& q, F) { return to_axis_angle(q); }
 };
+// The toolkit. from_matrix: rotation matrices, and one in two drifted (R S, S = I + E symmetric,
+// |E| up to 2^-6), so that Newton–Schulz steps run too
+template<class F> struct from_matrix_case {
+  using scalar = F;
+  static constexpr std::array<hamilton::mat3<F>, table_size> a = [] {
+    std::array<hamilton::mat3<F>, table_size> m{};
+    const std::array<quaternion<F>, table_size> q = unit_quaternions<F>(66);
+    rng r{67};
+    for (std::size_t i = 0; i < table_size; ++i) {
+      m[i] = to_matrix(q[i]);
+      if (i % 2 == 1) {
+        const F e = same_bits::random_exponent<F>(r, -40, -6), f = uniform<F>(r, -1, 1) * e, g = uniform<F>(r, -1, 1) * e;
+        m[i] = m[i] * hamilton::mat3<F>{{{F(1) + e, f, g}, {f, F(1) - g, e}, {g, e, F(1) + f}}};
+      }
+    }
+    m[0] = {{{F(1), F(0), F(0)}, {F(0), F(-1), F(0)}, {F(0), F(0), F(-1)}}};  // a half turn: the diagonal pivot
+    return m;
+  }();
+  static constexpr std::array<F, table_size> b{};
+  static constexpr quaternion<F> f(const hamilton::mat3<F>& m, F) { return from_matrix(m); }
+};
 // The toolkit. from_two_vectors: v unrelated to u, or ±u scaled and nudged by 2^-k of |u| (nearly
 // parallel and nearly opposite), or exactly opposite
 template<class F> constexpr std::array<vec3<F>, table_size> second_vectors(const std::array<vec3<F>, table_size>& u, std::uint64_t seed) {
@@ -312,4 +333,10 @@ TEST_CASE("swing_twist double: the compile-time table equals the run-time calls 
 }
 TEST_CASE("swing_twist float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<swing_twist_case<float>>() == 0);
+}
+TEST_CASE("from_matrix double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_matrix_case<double>>() == 0);
+}
+TEST_CASE("from_matrix float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_matrix_case<float>>() == 0);
 }

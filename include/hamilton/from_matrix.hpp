@@ -1,0 +1,118 @@
+// hamilton/from_matrix.hpp: the unit quaternion of a rotation matrix, also of one that has drifted
+// from orthogonality (the nearest rotation), and that nearest rotation matrix itself.
+// Layer 7: includes quaternion.hpp, matrix.hpp and math/.
+#pragma once
+
+#include <limits>
+#include <optional>
+
+#include "concepts.hpp"
+#include "detail/scalar.hpp"
+#include "math/sqrt.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+
+namespace hamilton {
+namespace detail {
+// AᵀA − I's largest entry in magnitude: 0 for an orthogonal A; NaN if an entry is NaN or
+// infinite (a NaN is kept: `!(e <= d)`), which then fails every `<=` test.
+template<class T> constexpr T orthogonality_defect(const mat3<T>& a) {
+  T d = T(0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      const T e = T(a.m[0][i] * a.m[0][j] + a.m[1][i] * a.m[1][j] + a.m[2][i] * a.m[2][j]) - (i == j ? T(1) : T(0));
+      const T magnitude = absolute(e);
+      if (!(magnitude <= d)) d = magnitude;
+    }
+  return d;
+}
+
+// Close enough to a rotation for from_matrix: det > 0 and every entry of AᵀA within 1/2 of I's
+// (the singular values in [√(1/2), √(3/2)], where Newton–Schulz converges in at most 6 steps).
+// NaN and inf fail it.
+template<class T> constexpr bool is_near_rotation(const mat3<T>& a) {
+  return orthogonality_defect(a) <= T(1) / T(2) && determinant(a) > T(0);
+}
+
+// The orthogonal polar factor of A, its nearest orthogonal matrix in the Frobenius norm, a rotation
+// for det A > 0 (Higham, "Functions of Matrices", 2008, ch. 8), by the Newton–Schulz iteration
+// X ← X (3I − XᵀX)/2, which needs no inverse and converges quadratically for ‖XᵀX − I‖ < 1
+// (the defect d becomes about 3d²/4). Stops when XᵀX is I within 4 eps (A orthogonal to rounding:
+// no step at all, the common case), or after the step from a defect below √eps, which leaves one
+// of about eps; at most 8 steps (6 from the precondition's worst defect, 1/2).
+template<class T> constexpr mat3<T> orthogonal_polar_factor(const mat3<T>& a) {
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T root_eps = std::numeric_limits<T>::digits > 24 ? T(0x1p-26) : T(0x1p-12);
+  mat3<T> x = a;
+  for (int step = 0; step < 8; ++step) {
+    const T d = orthogonality_defect(x);
+    if (d <= 4 * eps) break;
+    mat3<T> b{};  // (3I − XᵀX)/2
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        b.m[i][j] = ((i == j ? T(3) : T(0)) - T(x.m[0][i] * x.m[0][j] + x.m[1][i] * x.m[1][j] + x.m[2][i] * x.m[2][j])) / T(2);
+    x = x * b;
+    if (d <= root_eps) break;
+  }
+  return x;
+}
+
+// Shepperd's method (Shepperd 1978, "Quaternion from rotation matrix", J. Guidance and Control
+// 1(3)) for an orthogonal R: of 4w² = 1 + tr, 4x² = 1 + r00 − r11 − r22, 4y² and 4z² (summing to
+// 4) the largest, the one of the largest of tr, r00, r11 and r22, is at least 1, so its root is
+// taken without cancellation and the other three components come from sums and differences of
+// off-diagonal entries divided by it. The sign makes w >= 0.
+template<class T> constexpr quaternion<T> shepperd(const mat3<T>& r) {
+  const T r00 = r.m[0][0], r11 = r.m[1][1], r22 = r.m[2][2];
+  const T tr = T(r00 + r11 + r22);
+  quaternion<T> q;
+  if (tr >= r00 && tr >= r11 && tr >= r22) {
+    const T w = math::sqrt(T(T(1) + tr)) / T(2), f = T(1) / (T(4) * w);
+    q = {w, T((r.m[2][1] - r.m[1][2]) * f), T((r.m[0][2] - r.m[2][0]) * f), T((r.m[1][0] - r.m[0][1]) * f)};
+  } else if (r00 >= r11 && r00 >= r22) {
+    const T x = math::sqrt(T(T(1) + r00 - r11 - r22)) / T(2), f = T(1) / (T(4) * x);
+    q = {T((r.m[2][1] - r.m[1][2]) * f), x, T((r.m[0][1] + r.m[1][0]) * f), T((r.m[0][2] + r.m[2][0]) * f)};
+  } else if (r11 >= r22) {
+    const T y = math::sqrt(T(T(1) - r00 + r11 - r22)) / T(2), f = T(1) / (T(4) * y);
+    q = {T((r.m[0][2] - r.m[2][0]) * f), T((r.m[0][1] + r.m[1][0]) * f), y, T((r.m[1][2] + r.m[2][1]) * f)};
+  } else {
+    const T z = math::sqrt(T(T(1) - r00 - r11 + r22)) / T(2), f = T(1) / (T(4) * z);
+    q = {T((r.m[1][0] - r.m[0][1]) * f), T((r.m[0][2] + r.m[2][0]) * f), T((r.m[1][2] + r.m[2][1]) * f), z};
+  }
+  return q.w < T(0) ? -q : q;
+}
+}  // namespace detail
+
+/** The rotation matrix nearest to m in the Frobenius norm: m's orthogonal polar factor (m itself
+ *  when it is orthogonal to rounding), by the Newton–Schulz iteration X ← X (3I − XᵀX)/2.
+ *  Precondition: m is near a rotation: det m > 0 and every entry of mᵀm within 1/2 of the
+ *  identity's (if a handler returns: NaN entries); try_from_matrix tests the same. */
+template<real_field_scalar T> constexpr mat3<T> nearest_rotation(const mat3<T>& m) {
+  if (!HAMILTON_CHECK(detail::is_near_rotation(m), "nearest_rotation: the matrix is not near a rotation")) {
+    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+    return {{{nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan}}};
+  }
+  return detail::orthogonal_polar_factor(m);
+}
+
+/** The unit quaternion q with w >= 0 of the rotation matrix m, `to_matrix(q) == m`: robust for
+ *  every rotation, 180° turns and the identity included (Shepperd's choice of the largest of
+ *  1 + tr, 1 + 2m₀₀ − tr, ...: no cancellation). A matrix that has drifted from orthogonality
+ *  (float round-off, a sensor) gives the quaternion of its nearest rotation (nearest_rotation:
+ *  the orthogonal polar factor, nearest in the Frobenius norm); one orthogonal to rounding takes
+ *  no iteration. `from_matrix(to_matrix(q)) == ±q` within a few ulps (tests/toolkit.cpp).
+ *  Precondition: m is near a rotation (det m > 0, mᵀm within 1/2 of I entrywise; if a handler
+ *  returns: NaN components); `try_from_matrix` is the checked form. */
+template<real_field_scalar T> constexpr quaternion<T> from_matrix(const mat3<T>& m) {
+  if (!HAMILTON_CHECK(detail::is_near_rotation(m), "from_matrix: the matrix is not near a rotation")) return detail::all_nan<T>();
+  return detail::shepperd(detail::orthogonal_polar_factor(m));
+}
+/** from_matrix(m), or nullopt when m is not near a rotation: det m <= 0 (a reflection, a singular
+ *  matrix), an entry of mᵀm more than 1/2 from the identity's (a scaled or sheared matrix), or a
+ *  NaN or infinite entry. */
+template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_matrix(const mat3<T>& m) {
+  if (!detail::is_near_rotation(m)) return std::nullopt;
+  return detail::shepperd(detail::orthogonal_polar_factor(m));
+}
+
+}  // namespace hamilton
