@@ -63,19 +63,29 @@ template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> rotate(const quaternio
 }
 
 namespace detail {
-// A contiguous range of E: data() and size(), as std::span, std::vector and std::array have. (Not
-// std::span itself: <span> alone made the umbrella header 15% slower to compile under GCC 12.)
-template<class R, class E> concept contiguous_range_of = requires(R& r) {
-  { r.data() } -> std::convertible_to<E*>;
-  { r.size() } -> std::convertible_to<std::size_t>;
-};
+// A contiguous range of E: a built-in array, or data() and size() as std::span, std::vector and
+// std::array have. (Not std::span itself: <span> alone made the umbrella header 15% slower to
+// compile under GCC 12.)
+template<class R, class E> concept contiguous_range_of =
+    (std::is_array_v<R> && std::is_convertible_v<std::remove_extent_t<R>*, E*>) || requires(R& r) {
+      { r.data() } -> std::convertible_to<E*>;
+      { r.size() } -> std::convertible_to<std::size_t>;
+    };
+template<class R> constexpr auto* range_data(R& r) {
+  if constexpr (std::is_array_v<R>) return r + 0;
+  else return r.data();
+}
+template<class R> constexpr std::size_t range_size(const R& r) {
+  if constexpr (std::is_array_v<R>) return std::extent_v<R>;
+  else return std::size_t(r.size());
+}
 }  // namespace detail
 
 /** rotate(q, in[i]) into out[i] for every i (a point cloud, the vertices of a mesh): the same
  *  bits as the calls one at a time, with q's precondition checked once (where checks are on),
- *  in a loop that compilers vectorize. in and out are contiguous ranges of vec3<T> (a std::span,
- *  std::vector or std::array: anything with data() and size()); they may be the same range (in
- *  place), else must not overlap. `rotate(q, points, points);`
+ *  in a loop that compilers vectorize. in and out are contiguous ranges of vec3<T> (a built-in
+ *  array, or a std::span, std::vector or std::array: anything with data() and size()); they may
+ *  be the same range (in place), else must not overlap. `rotate(q, points, points);`
  *  Preconditions: q is unit (as for `rotate`); out.size() == in.size() (if a handler returns,
  *  the first min of the two). */
 template<ring_scalar T, detail::contiguous_range_of<const vec3<T>> In, class Out>
@@ -83,10 +93,11 @@ template<ring_scalar T, detail::contiguous_range_of<const vec3<T>> In, class Out
 constexpr void rotate(const quaternion<T>& q, const In& in, Out&& out) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "rotate: q is not a unit quaternion", "|q|^2",
                          squared_norm(q));
-  HAMILTON_EXPECTS(out.size() == in.size(), "rotate: out and in differ in size");
-  const std::size_t n = in.size() < out.size() ? std::size_t(in.size()) : std::size_t(out.size());
-  const vec3<T>* source = in.data();
-  vec3<T>* target = out.data();
+  const std::size_t in_size = detail::range_size(in), out_size = detail::range_size(out);
+  HAMILTON_EXPECTS(out_size == in_size, "rotate: out and in differ in size");
+  const std::size_t n = in_size < out_size ? in_size : out_size;
+  const vec3<T>* source = detail::range_data(in);
+  vec3<T>* target = detail::range_data(out);
   for (std::size_t i = 0; i < n; ++i) {
     const vec3<T> r = detail::unchecked_rotate(q, source[i]);
     target[i].x = r.x;

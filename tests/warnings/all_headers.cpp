@@ -12,6 +12,9 @@
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"
 #include "hamilton/config.hpp"
+#include "hamilton/constructions.hpp"
+#include "hamilton/euler.hpp"
+#include "hamilton/from_matrix.hpp"
 #include "hamilton/functions.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"
@@ -24,6 +27,7 @@
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
+#include "hamilton/rotation_vector.hpp"
 #include "hamilton/vector.hpp"
 
 #include <complex>
@@ -55,6 +59,10 @@ template struct hamilton::axis_angle<float>;
 template struct hamilton::axis_angle<double>;
 template struct hamilton::math::sincos_result<float>;
 template struct hamilton::math::sincos_result<double>;
+template struct hamilton::euler_angles<float>;
+template struct hamilton::euler_angles<double>;
+template struct hamilton::swing_twist_decomposition<float>;
+template struct hamilton::swing_twist_decomposition<double>;
 
 namespace warnings_test {
 using namespace hamilton;
@@ -153,6 +161,13 @@ template<class T> void real_field(const T& a, const T& b) {
   keep(from_axis_angle(u, a)); keep(from_unit_axis_angle(u, a)); keep(try_from_axis_angle(u, a)); keep(to_axis_angle(p));
   keep(angular_distance(p, q));
   keep(nlerp(p, q, a)); keep(slerp(p, q, a));
+  // the toolkit
+  const mat3<T> m = to_matrix(normalize(p));
+  keep(from_matrix(m)); keep(try_from_matrix(m)); keep(nearest_rotation(m));
+  for (const euler_sequence s : euler_sequence::all()) { keep(from_euler(s, u)); keep(to_euler(s, normalize(p))); }
+  keep(from_euler("ZYX", u)); keep(euler_sequence::parse("xyz")); keep(euler_sequence("XYZ").name());
+  keep(from_rotation_vector(u)); keep(to_rotation_vector(normalize(p)));
+  keep(from_two_vectors(u, vec3<T>{b, a, b})); keep(try_from_two_vectors(u, vec3<T>{b, a, b})); keep(swing_twist(p, u));
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
