@@ -6,6 +6,7 @@
 #include "hamilton/concepts.hpp"
 #include "hamilton/config.hpp"
 #include "hamilton/constructions.hpp"
+#include "hamilton/euler.hpp"
 #include "hamilton/from_matrix.hpp"
 #include "hamilton/functions.hpp"
 #include "hamilton/interpolation.hpp"

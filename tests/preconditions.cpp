@@ -18,6 +18,7 @@
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
 #include <hamilton/constructions.hpp>
+#include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
 #include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
@@ -533,6 +534,11 @@ template<class F> void rotation_vectors_check_their_preconditions() {
   (void)to_rotation_vector(*non_unit_quaternion<F>());
   RC_ASSERT(counter.take() == 1);
   RC_ASSERT(contains(counter.last(), "to_rotation_vector: q is not a unit quaternion"));
+  (void)to_euler("ZYX", *non_unit_quaternion<F>());
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "to_euler: q is not a unit quaternion"));
+  (void)to_euler("zxz", *unit_quaternion<F>());
+  RC_ASSERT(counter.take() == 0);
   const vec3<F> bad = *rc::gen::weightedOneOf<vec3<F>>({{1, vec3_with_a_nan<F>()},
                                                        {1, rc::gen::just(vec3<F>{F(0), std::numeric_limits<F>::infinity(), F(1)})}});
   const quaternion<F> q = from_rotation_vector(bad);
@@ -570,7 +576,7 @@ HAMILTON_BOTH_TYPES("swing_twist about a zero, infinite or NaN axis calls the ha
                     swing_twist_about_a_bad_axis_calls_the_handler_once)
 HAMILTON_BOTH_TYPES("from_matrix and nearest_rotation of a reflection, 2R, zero or a NaN entry call the handler once and give NaN",
                     from_matrix_of_a_non_rotation_calls_the_handler_once)
-HAMILTON_BOTH_TYPES("to_rotation_vector of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",
+HAMILTON_BOTH_TYPES("to_rotation_vector and to_euler of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",
                     rotation_vectors_check_their_preconditions)
 
 // Infinite components at run time, after C's Annex G (the same values proofs/user_contract.cpp

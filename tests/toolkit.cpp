@@ -1,4 +1,5 @@
-// tests/toolkit.cpp: the rotation toolkit (from_matrix, from_two_vectors, rotation vectors, swing_twist), in
+// tests/toolkit.cpp: the rotation toolkit (from_matrix, Euler angles, from_two_vectors, rotation vectors,
+// swing_twist), in
 // double and in float, against two oracles:
 //  - long double (a 64-bit significand on x86-64: 11 bits beyond double, 40 beyond float), which
 //    computes the exact construction of the SAME floating-point inputs to far below the bounds;
@@ -18,6 +19,7 @@
 
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/constructions.hpp>
+#include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -235,6 +237,100 @@ template<class F> void try_from_matrix_refuses_what_is_not_a_rotation() {
   }
 }
 
+// Euler angles -------------------------------------------------------------------------------
+
+rc::Gen<hamilton::euler_sequence> any_sequence() {
+  return rc::gen::map(rc::gen::inRange(0, 24), [](int n) { return hamilton::euler_sequence::all()[std::size_t(n)]; });
+}
+/** Angles in the sequence's canonical ranges, the middle one at least 2^-k from its ends
+ *  (k in [1, 30]) in one case of three, else uniform. */
+template<class F> rc::Gen<vec3<F>> canonical_angles(hamilton::euler_sequence seq) {
+  const F pi = std::numbers::pi_v<F>;
+  return rc::gen::apply(
+      [seq, pi](F u1, F u2, F u3, int k, bool near_end, bool which_end) {
+        const F lo = seq.proper() ? F(0) : -pi / 2, hi = seq.proper() ? pi : pi / 2;
+        const F middle = near_end ? (which_end ? hi - std::ldexp(u2 + F(1), -k) : lo + std::ldexp(u2 + F(1), -k))
+                                  : lo + (hi - lo) * (u2 + F(1)) / F(2);
+        return vec3<F>{pi * u1, middle, pi * u3};
+      },
+      rc::gen::map(rc::gen::inRange(-(1 << 20), (1 << 20) + 1), [](int n) { return F(n) / F(1 << 20); }),
+      rc::gen::map(rc::gen::inRange(-(1 << 20), (1 << 20) + 1), [](int n) { return F(n) / F(1 << 20); }),
+      rc::gen::map(rc::gen::inRange(-(1 << 20), (1 << 20) + 1), [](int n) { return F(n) / F(1 << 20); }),
+      rc::gen::inRange(1, 31), rc::gen::weightedOneOf<bool>({{2, rc::gen::just(false)}, {1, rc::gen::just(true)}}),
+      rc::gen::arbitrary<bool>());
+}
+
+// from_euler(seq, angles) against Eigen's AngleAxis products: intrinsic "IJK" is
+// AngleAxis(a, e_i) * AngleAxis(b, e_j) * AngleAxis(c, e_k), extrinsic the reverse product. Each
+// elementary rotation within 1 ulp per component in both (θ/2 exact, cos and sin), two products of
+// 4u + 2u each on unit factors: 13u each library, 26u = 13 eps; tolerance 14 eps.
+// Observed: 2.1 eps (double), 2.0 eps (float).
+template<class F> void from_euler_matches_eigen() {
+  const hamilton::euler_sequence seq = *any_sequence();
+  const vec3<F> a = *canonical_angles<F>(seq);
+  const quaternion<F> h = from_euler(seq, a);
+  auto unit = [](int n) { return Eigen::Matrix<F, 3, 1>::Unit(n); };
+  const Eigen::AngleAxis<F> r1(a.x, unit(seq.axis(0))), r2(a.y, unit(seq.axis(1))), r3(a.z, unit(seq.axis(2)));
+  const Eigen::Quaternion<F> e = seq.intrinsic() ? Eigen::Quaternion<F>(r1) * Eigen::Quaternion<F>(r2) * Eigen::Quaternion<F>(r3)
+                                                 : Eigen::Quaternion<F>(r3) * Eigen::Quaternion<F>(r2) * Eigen::Quaternion<F>(r1);
+  RC_LOG() << seq.name() << ' ' << a << "\nhamilton: " << h << "\nEigen:    " << e.w() << ' ' << e.x() << ' ' << e.y() << ' ' << e.z() << '\n';
+  const L error = rotation_distance(widen(h), ql{e.w(), e.x(), e.y(), e.z()});
+  worst_cases().record<F>("from_euler vs Eigen AngleAxis products, eps", double(error / eps<F>));
+  RC_ASSERT(error <= 14 * eps<F>);
+}
+
+// to_euler(seq, q), in every sequence and for any q (near gimbal lock too): the angles in the
+// canonical ranges, the third 0 where gimbal_lock is set, and from_euler of them ±q again, the
+// oracle being q. The error: to_euler's angles are not accurate where they are ill-conditioned
+// (near gimbal lock), but they are consistent: the half sum and half difference atan2(b, a) and
+// atan2(−d, c) are each within an ulp or two of the angle of the rounded (a, b) and (c, d), whose
+// own errors (a few u of |q|) move the rebuilt quaternion by that much: with from_euler's 13u,
+// about 20u = 10 eps; at gimbal lock the dropped term is below 2 eps. Tolerance 12 eps.
+// Observed: 3.7 eps (double), 3.3 eps (float).
+template<class F> void to_euler_round_trips() {
+  const hamilton::euler_sequence seq = *any_sequence();
+  const bool from_angles = *rc::gen::arbitrary<bool>();
+  const quaternion<F> q = from_angles ? from_euler(seq, *canonical_angles<F>(seq)) : *any_rotation<F>();
+  const hamilton::euler_angles<F> e = to_euler(seq, q);
+  const F pi = std::numbers::pi_v<F>;
+  RC_LOG() << seq.name() << " q " << q << "\nangles " << e.angles << (e.gimbal_lock ? " (gimbal lock)" : "") << '\n';
+  RC_ASSERT(std::fabs(e.angles.x) <= pi);
+  RC_ASSERT(std::fabs(e.angles.z) <= pi);
+  if (seq.proper()) RC_ASSERT(e.angles.y >= 0 && e.angles.y <= pi);
+  else RC_ASSERT(std::fabs(e.angles.y) <= pi / 2);
+  if (e.gimbal_lock) RC_ASSERT(e.angles.z == 0);
+  const L error = rotation_distance(widen(from_euler(seq, e.angles)), widen(q));
+  worst_cases().record<F>("from_euler(to_euler(q)) - (±q), eps", double(error / eps<F>));
+  RC_ASSERT(error <= 12 * eps<F>);
+}
+
+// to_euler(seq, from_euler(seq, a)) == a for canonical angles whose middle is d >= 2^-30 (and 16 eps)
+// from its ends (where the angles are unique; gimbal lock is within about 4 eps of them): the first and third are ill-conditioned by 1/sin d (their
+// half sum and half difference are atan2 of terms of size cos and sin of the half middle angle),
+// the middle one is not. Tolerance: 16 eps / sin d for the first and third (from_euler's 13u on
+// the quaternion, over the smaller of |(a, b)| and |(c, d)|, about sin d), 16 eps for the middle.
+// Observed: first and third 2.9 eps / sin d (double), 2.5 (float); middle 2.0 and 1.5 eps.
+template<class F> void to_euler_inverts_from_euler() {
+  const hamilton::euler_sequence seq = *any_sequence();
+  const vec3<F> a = *canonical_angles<F>(seq);
+  const L pi = std::numbers::pi_v<L>;
+  const L d = seq.proper() ? std::fmin(L(a.y), pi - a.y) : pi / 2 - std::fabs(L(a.y));
+  RC_PRE(d > L(0x1p-30) && d > 16 * eps<F>);  // gimbal lock is within about 4 eps
+  const hamilton::euler_angles<F> e = to_euler(seq, from_euler(seq, a));
+  RC_LOG() << seq.name() << ' ' << a << "\nback " << e.angles << (e.gimbal_lock ? " (gimbal lock)" : "") << '\n';
+  auto angle_difference = [pi](L x, L y) {  // modulo 2π: ±π are the same first or third angle
+    const L t = std::fabs(x - y);
+    return std::fmin(t, std::fabs(t - 2 * pi));
+  };
+  const L outer = std::fmax(angle_difference(e.angles.x, a.x), angle_difference(e.angles.z, a.z)) * std::sin(d);
+  const L middle = std::fabs(L(e.angles.y) - L(a.y));
+  worst_cases().record<F>("to_euler(from_euler(a)): first and third, eps / sin d", double(outer / eps<F>));
+  worst_cases().record<F>("to_euler(from_euler(a)): middle, eps", double(middle / eps<F>));
+  RC_ASSERT(!e.gimbal_lock);
+  RC_ASSERT(outer <= 16 * eps<F>);
+  RC_ASSERT(middle <= 16 * eps<F> * std::fmax(L(1), std::fabs(L(a.y))));
+}
+
 // from_two_vectors ---------------------------------------------------------------------------
 
 // The exact construction of the same inputs: â, b̂ in long double (their rounding, 2^-64, is far
@@ -426,6 +522,12 @@ HAMILTON_TOOLKIT_PROPERTY("from_matrix(R S), S symmetric positive definite near 
                           from_matrix_of_a_drifted_matrix_is_its_nearest_rotation)
 HAMILTON_TOOLKIT_PROPERTY("try_from_matrix(m) is nullopt exactly when det m <= 0 or m^T m is more than 1/2 from I (long double), else from_matrix(m)",
                           try_from_matrix_refuses_what_is_not_a_rotation)
+HAMILTON_TOOLKIT_PROPERTY("from_euler(seq, a) == Eigen AngleAxis products within 14 eps (as ±q), all 24 sequences",
+                          from_euler_matches_eigen)
+HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, q): canonical ranges, third angle 0 at gimbal lock, from_euler of it ±q within 12 eps",
+                          to_euler_round_trips)
+HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, from_euler(seq, a)) == a within 16 eps / sin d (first, third) and 16 eps (middle), d the middle's distance from its ends",
+                          to_euler_inverts_from_euler)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) takes û to v̂ within 24 eps (long double), unit, axis perpendicular to both",
                           from_two_vectors_takes_u_to_v)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) == Eigen setFromTwoVectors within 24 eps, û·v̂ >= -0.9",

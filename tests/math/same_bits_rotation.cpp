@@ -1,7 +1,8 @@
 // tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
 // compile time and at run time: rotation matrices from an axis and an angle (the first 360
 // entries one degree apart), quaternion and complex products, rotate, slerp, normalize,
-// to_axis_angle, and the toolkit's from_matrix, from_two_vectors, rotation vectors and swing_twist
+// to_axis_angle, and the toolkit's from_matrix, Euler angles, from_two_vectors, rotation vectors and
+// swing_twist
 // (1024-entry constexpr tables against the same calls on opaque inputs).
 #include "same_bits.hpp"
 
@@ -183,6 +184,45 @@ template<class F> struct from_matrix_case {
   static constexpr std::array<F, table_size> b{};
   static constexpr quaternion<F> f(const hamilton::mat3<F>& m, F) { return from_matrix(m); }
 };
+// Euler angles: each entry in sequence i % 24 (its index passed as b, a scalar as the harness
+// passes), from_euler of random angles and to_euler of unit
+// quaternions (every 8th at gimbal lock: the middle angle at an end of its range)
+template<class F> constexpr std::array<F, table_size> sequence_indices() {
+  std::array<F, table_size> v{};
+  for (std::size_t i = 0; i < table_size; ++i) v[i] = F(i % 24);
+  return v;
+}
+template<class F> struct from_euler_case {
+  using scalar = F;
+  static constexpr std::array<vec3<F>, table_size> a = [] {
+    std::array<vec3<F>, table_size> v{};
+    const std::array<F, table_size> t = angles<F>(68);
+    rng r{69};
+    for (std::size_t i = 0; i < table_size; ++i) v[i] = {t[i], uniform<F>(r, -2, 2), uniform<F>(r, -4, 4)};
+    return v;
+  }();
+  static constexpr std::array<F, table_size> b = sequence_indices<F>();
+  static constexpr quaternion<F> f(const vec3<F>& angles, F sequence) {
+    return from_euler(hamilton::euler_sequence::all()[std::size_t(sequence)], angles);
+  }
+};
+template<class F> struct to_euler_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = [] {
+    std::array<quaternion<F>, table_size> v = unit_quaternions<F>(70);
+    constexpr F pi = F(3.14159265358979323846);
+    for (std::size_t i = 7; i < table_size; i += 8) {
+      const hamilton::euler_sequence s = hamilton::euler_sequence::all()[i % 24];
+      const F middle = s.proper() ? (i % 16 == 7 ? F(0) : pi) : (i % 16 == 7 ? pi / 2 : -pi / 2);
+      v[i] = from_euler(s, vec3<F>{F(0.5), middle, F(-1.25)});
+    }
+    return v;
+  }();
+  static constexpr std::array<F, table_size> b = sequence_indices<F>();
+  static constexpr vec3<F> f(const quaternion<F>& q, F sequence) {
+    return to_euler(hamilton::euler_sequence::all()[std::size_t(sequence)], q).angles;
+  }
+};
 // The toolkit. from_two_vectors: v unrelated to u, or ±u scaled and nudged by 2^-k of |u| (nearly
 // parallel and nearly opposite), or exactly opposite
 template<class F> constexpr std::array<vec3<F>, table_size> second_vectors(const std::array<vec3<F>, table_size>& u, std::uint64_t seed) {
@@ -339,4 +379,16 @@ TEST_CASE("from_matrix double: the compile-time table equals the run-time calls 
 }
 TEST_CASE("from_matrix float: the compile-time table equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<from_matrix_case<float>>() == 0);
+}
+TEST_CASE("from_euler double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_euler_case<double>>() == 0);
+}
+TEST_CASE("from_euler float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<from_euler_case<float>>() == 0);
+}
+TEST_CASE("to_euler double: the compile-time table equals the run-time calls bit for bit, gimbal lock included") {
+  CHECK(same_bits::mismatches<to_euler_case<double>>() == 0);
+}
+TEST_CASE("to_euler float: the compile-time table equals the run-time calls bit for bit, gimbal lock included") {
+  CHECK(same_bits::mismatches<to_euler_case<float>>() == 0);
 }

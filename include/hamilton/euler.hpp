@@ -1,0 +1,188 @@
+// hamilton/euler.hpp: Euler angles in all 24 sequences (SciPy's spelling: "xyz" extrinsic, "XYZ"
+// intrinsic), to and from unit quaternions. Layer 7: includes quaternion.hpp, vector.hpp and math/.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+#include "concepts.hpp"
+#include "detail/scalar.hpp"
+#include "math/detail/fp.hpp"
+#include "math/hypot.hpp"
+#include "math/inverse_trig.hpp"
+#include "math/trig.hpp"
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace hamilton {
+namespace detail {
+// Called only for a bad sequence string in euler_sequence's consteval constructor: not constexpr,
+// so that "xxz" is a compile error that names it.
+inline void invalid_euler_sequence_string() {}
+}  // namespace detail
+
+/** An Euler sequence: three rotation axes, the second different from the other two, about the
+ *  fixed frame ("xyz": extrinsic, the first axis applied first) or about the rotating body's
+ *  axes ("XYZ": intrinsic), SciPy's spelling. Six Tait–Bryan orders (three different axes) and six
+ *  proper Euler ones (first = third) in each: `all()` lists the 24. Made from a string literal
+ *  at compile time (`euler_sequence s = "ZYX";`), where a bad string ("xxz", "xYz", "abc") does
+ *  not compile; `parse` reads a string known only at run time. */
+class euler_sequence {
+ public:
+  /** "xyz". */
+  constexpr euler_sequence() = default;
+  consteval euler_sequence(const char* s) {  // NOLINT: implicit from a literal, as SciPy's seq
+    const std::optional<euler_sequence> p = parse(std::string_view(s));
+    if (!p) detail::invalid_euler_sequence_string();
+    *this = *p;
+  }
+  /** The sequence the string names, or nullopt: three of x, y, z all lowercase or all uppercase,
+   *  no two consecutive ones equal. */
+  static constexpr std::optional<euler_sequence> parse(std::string_view s) {
+    if (s.size() != 3) return std::nullopt;
+    const bool upper = s[0] >= 'X' && s[0] <= 'Z';
+    int axes[3] = {};
+    for (std::size_t n = 0; n < 3; ++n) {
+      const char base = upper ? 'X' : 'x';
+      if (!(s[n] >= base && s[n] <= base + 2)) return std::nullopt;
+      axes[n] = s[n] - base;
+    }
+    if (axes[0] == axes[1] || axes[1] == axes[2]) return std::nullopt;
+    return euler_sequence(axes[0], axes[1], axes[2], upper);
+  }
+  /** The 24 sequences: extrinsic Tait–Bryan (xyz xzy yxz yzx zxy zyx), extrinsic proper (xyx xzx
+   *  yxy yzy zxz zyz), then the same intrinsic (uppercase). */
+  static constexpr std::array<euler_sequence, 24> all() {
+    constexpr int orders[12][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
+                                   {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
+    std::array<euler_sequence, 24> r{};
+    for (std::size_t n = 0; n < 24; ++n) {
+      const int* o = orders[n % 12];
+      r[n] = euler_sequence(o[0], o[1], o[2], n >= 12);
+    }
+    return r;
+  }
+  /** The n-th axis (n = 0, 1, 2): 0 for x, 1 for y, 2 for z. */
+  constexpr int axis(std::size_t n) const { return axes_[n]; }
+  constexpr bool intrinsic() const { return intrinsic_; }
+  constexpr bool extrinsic() const { return !intrinsic_; }
+  /** First axis = third (xyx, ZXZ...); otherwise Tait–Bryan (three different axes). */
+  constexpr bool proper() const { return axes_[0] == axes_[2]; }
+  /** The three letters, as parse reads them. */
+  constexpr std::string_view name() const { return std::string_view(name_, 3); }
+  friend constexpr bool operator==(const euler_sequence& a, const euler_sequence& b) {
+    return a.intrinsic_ == b.intrinsic_ && a.axes_[0] == b.axes_[0] && a.axes_[1] == b.axes_[1] && a.axes_[2] == b.axes_[2];
+  }
+
+ private:
+  constexpr euler_sequence(int a, int b, int c, bool intrinsic) : axes_{a, b, c}, intrinsic_(intrinsic) {
+    const char base = intrinsic ? 'X' : 'x';
+    name_[0] = char(base + a), name_[1] = char(base + b), name_[2] = char(base + c), name_[3] = '\0';
+  }
+  int axes_[3] = {0, 1, 2};
+  bool intrinsic_ = false;
+  char name_[4] = {'x', 'y', 'z', '\0'};
+};
+
+/** to_euler's result: the three angles (about the sequence's first, second and third axes, in
+ *  radians) and whether the rotation is at gimbal lock, where the first and third axes line up
+ *  and the third angle is set to 0. */
+template<class T>
+struct euler_angles {
+  vec3<T> angles;
+  bool gimbal_lock;
+};
+
+namespace detail {
+// The rotation by θ about coordinate axis n: cos(θ/2) + sin(θ/2) e_n
+template<class T> constexpr quaternion<T> about_axis(int n, const T& theta) {
+  const math::sincos_result<T> h = math::sincos(theta / T(2));
+  return {h.cos, n == 0 ? h.sin : T(0), n == 1 ? h.sin : T(0), n == 2 ? h.sin : T(0)};
+}
+// θ wrapped into [−π, π] for θ in [−2π, 2π], with 2π in two parts so that the wrap is exact but for
+// one rounding
+template<class T> constexpr T wrapped(T theta) {
+  constexpr T two_pi_hi = T(2 * math::detail::pi_hi), two_pi_lo = T(2 * math::detail::pi_lo);
+  constexpr T pi = T(math::detail::pi_hi);
+  if (theta > pi) return T(T(theta - two_pi_hi) - two_pi_lo);
+  if (theta < -pi) return T(T(theta + two_pi_hi) + two_pi_lo);
+  return theta;
+}
+// The component of q along coordinate axis n
+template<class T> constexpr T component(const quaternion<T>& q, int n) { return n == 0 ? q.x : n == 1 ? q.y : q.z; }
+}  // namespace detail
+
+/** The unit quaternion of Euler angles (angles.x, angles.y, angles.z) about the sequence's first,
+ *  second and third axes: extrinsic ("xyz") q₃ q₂ q₁, the first rotation applied first about the
+ *  fixed axes; intrinsic ("XYZ") q₁ q₂ q₃, each about the axes the earlier ones turned, the same
+ *  rotation as the extrinsic sequence reversed with the angles reversed. Any angles (no range).
+ *  `from_euler("ZYX", vec3<double>{yaw, pitch, roll})` is the aerospace heading. */
+template<real_field_scalar T> constexpr quaternion<T> from_euler(euler_sequence seq, const vec3<T>& angles) {
+  const quaternion<T> q1 = detail::about_axis(seq.axis(0), angles.x), q2 = detail::about_axis(seq.axis(1), angles.y),
+                      q3 = detail::about_axis(seq.axis(2), angles.z);
+  return seq.intrinsic() ? q1 * q2 * q3 : q3 * q2 * q1;
+}
+
+/** The Euler angles of a unit quaternion in the sequence seq, in SciPy's canonical ranges: first
+ *  and third in [−π, π], second in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler); the same
+ *  for q and −q. Method: Bernardes and Viollet 2022 ("Quaternion to Euler angles conversion: a
+ *  direct, general and computationally efficient method", PLOS ONE 17(11)), with every angle an
+ *  atan2 of well-conditioned terms (the second, 2 atan2(√(c² + d²), √(a² + b²)), and for
+ *  Tait–Bryan sequences 2 atan2(4D, (s + r)²) with the difference of products D formed exactly,
+ *  so that a small middle angle keeps its relative accuracy), not acos or asin of a rounded value.
+ *  Gimbal lock, where the second angle is within 2 eps of its end of range (0 or π; ±π/2 for
+ *  Tait–Bryan) and only the sum or difference of the other two is defined: `gimbal_lock` is set,
+ *  the third angle is 0 and the first takes the whole turn (SciPy's choice), and
+ *  `from_euler(seq, to_euler(seq, q).angles) == ±q` still holds within a few ulps; no NaN.
+ *  Precondition: q is unit (as for rotate; the formulas are scale-free, so if a handler returns,
+ *  any non-zero q gives its direction's angles). */
+template<real_field_scalar T> constexpr euler_angles<T> to_euler(euler_sequence seq, const quaternion<T>& q) {
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_euler: q is not a unit quaternion", "|q|^2",
+                         squared_norm(q));
+  namespace fp = math::detail;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  // Intrinsic: the extrinsic angles of the reversed sequence, reversed
+  const bool intrinsic = seq.intrinsic();
+  const int i = seq.axis(intrinsic ? 2 : 0), j = seq.axis(1);
+  const bool proper = seq.proper();
+  const int k = proper ? 3 - i - j : seq.axis(intrinsic ? 0 : 2);
+  const T sign = T((i - j) * (j - k) * (k - i) / 2);  // +1 for an even permutation of (x, y, z), −1 for odd
+  const T qi = detail::component(q, i), qj = detail::component(q, j), qk = T(detail::component(q, k) * sign);
+  // The quaternion in the frame where the sequence is the proper one i, j, i (Bernardes and Viollet's a, b, c, d)
+  const T a = proper ? q.w : T(q.w - qj), b = proper ? qi : T(qi + qk), c = proper ? qj : T(qj + q.w), d = proper ? qk : T(qk - qi);
+  const T r = math::hypot(a, b), s = math::hypot(c, d);  // cos and sin of the half middle angle, times |q| (√2 |q|)
+  T second;
+  if (proper) {
+    second = T(2) * math::atan2(s, r);
+  } else {
+    // 2 atan2(s, r) − π/2 = 2 atan2(s − r, s + r), and s² − r² = 4 (w q_j − q_i q_k), formed exactly
+    const fp::two_term<T> p = fp::two_product(q.w, qj), m = fp::two_product(qi, qk);
+    const T difference = T(T(p.hi - m.hi) + T(p.lo - m.lo));
+    second = T(2) * math::atan2(T(4) * difference, T((s + r) * (s + r)));
+    // within [−π/2, π/2] rounded (twice a rounded π/4 may pass it by an ulp)
+    constexpr T half_pi = T(math::detail::half_pi_hi);
+    second = second > half_pi ? half_pi : second < -half_pi ? -half_pi : second;
+  }
+  const bool at_zero = s <= T(2) * eps * r, at_pi = r <= T(2) * eps * s;
+  T first, third;
+  if (at_zero || at_pi) {
+    // Only θ₁ + θ₃ (at zero) or θ₁ − θ₃ (at π) is defined: the third angle (after the reversal of an
+    // intrinsic sequence) is 0
+    const T whole = at_zero ? T(2) * math::atan2(b, a) : T(2) * math::atan2(T(-d), c);
+    first = intrinsic ? T(0) : whole;
+    third = intrinsic ? (at_zero ? whole : T(-whole)) : T(0);
+  } else {
+    const T half_sum = math::atan2(b, a), half_difference = math::atan2(T(-d), c);
+    first = T(half_sum + half_difference);
+    third = T(half_sum - half_difference);
+  }
+  first = detail::wrapped(first);
+  third = detail::wrapped(third);
+  if (!proper) third = T(T(third * sign) + T(0));  // + 0: a zero third angle is +0, not −0
+  if (intrinsic) return {{third, second, first}, at_zero || at_pi};
+  return {{first, second, third}, at_zero || at_pi};
+}
+
+}  // namespace hamilton
