@@ -13,6 +13,7 @@
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/random.hpp"
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
 #include "hamilton/rotation_vector.hpp"

@@ -62,6 +62,23 @@ static_assert([] {
          from_two_vectors(vf{0, 0, 2}, vf{0, 0, -1}) == qf{0, 0, 1, 0};
 }(), "float: nearly opposite within 4 eps, exactly opposite the deterministic half turn");
 
+// look_at: −z to forward, +y to up's part perpendicular to it (OpenGL's camera)
+static_assert(look_at(vd{0, 0, -1}, y) == qd::identity() && look_at(vd{0, 0, -3}, vd{0, 2, 5}) == qd::identity(),
+              "looking down −z with y up (any lengths, up need not be perpendicular) is the identity");
+static_assert(close(look_at(x, vd{0, 1, 0}), qd{std::numbers::sqrt2 / 2, 0, -std::numbers::sqrt2 / 2, 0}, eps),
+              "looking along +x with y up is the quarter turn about −y");
+static_assert([] {
+  const vd f{1, -2, 0.5}, up{0.3, 1, 2};
+  const qd q = look_at(f, up);
+  const vd fh = normalize(f), uh = normalize(up - fh * dot(up, fh));
+  return close(rotate(q, vd{0, 0, -1}), fh, 2 * eps) && close(rotate(q, y), uh, 4 * eps) &&
+         close(rotate(q, x), normalize(cross(f, up)), 4 * eps);
+}(), "a generic camera: −z to f̂, +y to up's perpendicular part, +x to f × up, within 4 eps");
+static_assert(!try_look_at(x, vd{3, 0, 0}).has_value() && !try_look_at(x, vd{-1, 0, 0}).has_value() &&
+                  !try_look_at(vd{0, 0, 0}, y).has_value() && !try_look_at(x, vd{nan, 0, 1}).has_value() &&
+                  try_look_at(x, vd{1, 1e-10, 0}).has_value() && *try_look_at(x, y) == look_at(x, y),
+              "try_look_at: nullopt for parallel, zero or NaN vectors; up 1e-10 rad off forward still works");
+
 // swing_twist: q = swing · twist, twist about the axis, swing about a perpendicular one
 constexpr qd q = from_axis_angle(vd{1, 2, 3}, 2.0);
 constexpr swing_twist_decomposition<double> st = swing_twist(q, vd{0, 0, 2});

@@ -23,6 +23,7 @@
 #include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
+#include <hamilton/random.hpp>
 #include <hamilton/rational.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_vector.hpp>
@@ -526,6 +527,25 @@ template<class F> void from_matrix_of_a_non_rotation_calls_the_handler_once() {
   RC_ASSERT(std::isnan(n.m[0][0]) && std::isnan(n.m[2][2]));
 }
 
+// look_at: forward and up finite, non-zero and not parallel; uniform_rotation: uniforms in [0, 1]
+template<class F> void look_at_and_uniform_rotation_check_their_preconditions() {
+  const vec3<F> f = *hamilton_test::scaled_vec3<F>(range<F>);
+  precondition_counter counter;
+  const F s = std::ldexp(F(1), *rc::gen::inRange(-20, 21)) * F(*rc::gen::element(1, -1));
+  const quaternion<F> parallel = look_at(f, vec3<F>{f.x * s, f.y * s, f.z * s});
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "look_at: forward or up is zero, infinite or NaN, or they are parallel"));
+  RC_ASSERT(all_nan(parallel));
+  RC_ASSERT(!try_look_at(f, vec3<F>{f.x * s, f.y * s, f.z * s}).has_value());
+  (void)look_at(*bad_vector<F>(), f);
+  RC_ASSERT(counter.take() == 1);
+  (void)hamilton::uniform_rotation(F(0.5), F(1.5), F(0));
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "uniform_rotation: a uniform is outside [0, 1]"));
+  (void)hamilton::uniform_rotation(F(0), F(1), F(0.5));
+  RC_ASSERT(counter.take() == 0);
+}
+
 template<class F> void rotation_vectors_check_their_preconditions() {
   precondition_counter counter;
   (void)to_rotation_vector(*unit_quaternion<F>());
@@ -574,6 +594,8 @@ HAMILTON_BOTH_TYPES("try_from_two_vectors(u, v) == from_two_vectors(u, v) bit fo
                     try_from_two_vectors_is_from_two_vectors_for_good_vectors)
 HAMILTON_BOTH_TYPES("swing_twist about a zero, infinite or NaN axis calls the handler once and gives NaN parts",
                     swing_twist_about_a_bad_axis_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("look_at of parallel, zero or NaN vectors and uniform_rotation of a uniform outside [0, 1] call the handler once",
+                    look_at_and_uniform_rotation_check_their_preconditions)
 HAMILTON_BOTH_TYPES("from_matrix and nearest_rotation of a reflection, 2R, zero or a NaN entry call the handler once and give NaN",
                     from_matrix_of_a_non_rotation_calls_the_handler_once)
 HAMILTON_BOTH_TYPES("to_rotation_vector and to_euler of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",

@@ -1,5 +1,5 @@
-// tests/toolkit.cpp: the rotation toolkit (from_matrix, Euler angles, from_two_vectors, rotation vectors,
-// swing_twist), in
+// tests/toolkit.cpp: the rotation toolkit (from_matrix, Euler angles, from_two_vectors, look_at,
+// rotation vectors, swing_twist, random rotations), in
 // double and in float, against two oracles:
 //  - long double (a 64-bit significand on x86-64: 11 bits beyond double, 40 beyond float), which
 //    computes the exact construction of the SAME floating-point inputs to far below the bounds;
@@ -9,10 +9,13 @@
 // error is stated in eps times the scale of the result (1 for a unit quaternion, θ for a rotation
 // vector of angle θ). Each bound is derived beside its property, with the worst value observed
 // over 10^4 cases with GCC 12 and Clang 16 on x86-64 (HAMILTON_TEST_WORST=1 prints them).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <rapidcheck/catch.h>
@@ -22,6 +25,7 @@
 #include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
 #include <hamilton/quaternion.hpp>
+#include <hamilton/random.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_vector.hpp>
 
@@ -382,6 +386,30 @@ template<class F> void from_two_vectors_matches_eigen() {
   RC_ASSERT(error <= 24 * eps<F>);
 }
 
+// look_at(forward, up): −z to f̂, +y to the unit part of up perpendicular to f̂, in long double.
+// hamilton: f̂ and û within 3.5u; right = f̂ × û normalized, then made perpendicular to f̂ again and
+// normalized: its direction within about (5u)/sin α, α the angle between forward and up (the cross
+// product's absolute error over its length sin α); true up = right × f̂ within 3u more; from_matrix
+// of the three columns within a few eps of the nearest rotation. Tolerances: −z to f̂ within 8 eps,
+// +y to the up part within 8 eps / sin α, |q| = 1 within 4 eps. Observed: 2.0 eps and 2.1 eps / sin α
+// (double), 2.0 and 1.9 (float).
+template<class F> void look_at_points_the_camera() {
+  const vec3<F> forward = *scaled_vec3<F>(max_exponent<F>), up = *scaled_vec3<F>(max_exponent<F>);
+  const vl f = unit(widen(forward)), u = unit(widen(up));
+  const L sin_alpha = length_of(cross(f, u));
+  RC_PRE(sin_alpha > L(0.001));
+  const quaternion<F> q = hamilton::look_at(forward, up);
+  const vl up_part = unit(widen(up) - f * dot(widen(up), f));
+  const ql ql_ = widen(q);
+  RC_LOG() << "forward " << forward << ", up " << up << "\nq " << q << '\n';
+  const L forward_error = distance(rotated(ql_, vl{0, 0, -1}), f), up_error = distance(rotated(ql_, vl{0, 1, 0}), up_part) * sin_alpha;
+  worst_cases().record<F>("look_at: -z to forward, eps", double(forward_error / eps<F>));
+  worst_cases().record<F>("look_at: +y to up, eps / sin alpha", double(up_error / eps<F>));
+  RC_ASSERT(forward_error <= 8 * eps<F>);
+  RC_ASSERT(up_error <= 8 * eps<F>);
+  RC_ASSERT(std::fabs(length_of(ql_) - 1) <= 4 * eps<F>);
+}
+
 // Rotation vectors ---------------------------------------------------------------------------
 
 // from_rotation_vector(r) against cos(θ/2) + r sin(θ/2)/θ computed in long double from the same r.
@@ -508,6 +536,62 @@ template<class F> void swing_twist_at_an_undefined_twist() {
   RC_ASSERT(distance(product(widen(sn.swing), widen(sn.twist)), widen(near)) <= 6 * eps<F>);
 }
 
+// Random rotations -------------------------------------------------------------------------
+
+// The distribution of random_rotation against that of uniform rotations (Haar measure), by the
+// Kolmogorov–Smirnov test at significance 1% on 10^5 samples (the critical distance 1.628/√n,
+// the Kolmogorov distribution's 99% point): the rotation angle θ = 2 acos|w| has the CDF
+// (θ − sin θ)/π on [0, π], and the rotated x axis is uniform on the sphere, so its z component
+// is uniform on [−1, 1] (Archimedes). Fixed seeds (the library's splitmix64, and std::mt19937 of
+// 32 bits), so the test is deterministic; and a non-uniform construction, normalize of a point
+// uniform in the cube [−1, 1]^4, fails the angle test: the test can tell. Observed distances
+// (double; float alike): angle 0.0028 (splitmix64) and 0.0019 (mt19937), axis 0.0014 and 0.0034,
+// against the critical 0.0051; the cube's angle 0.079.
+template<class F, class G> L kolmogorov_smirnov_angle(G& g, bool uniform) {
+  constexpr int n = 100000;
+  std::vector<L> theta(n), z(n);
+  std::uniform_real_distribution<F> cube(F(-1), F(1));
+  for (int k = 0; k < n; ++k) {
+    const quaternion<F> q = uniform ? hamilton::random_rotation<F>(g) : hamilton::normalize(quaternion<F>{cube(g), cube(g), cube(g), cube(g)});
+    theta[std::size_t(k)] = 2 * std::acos(std::fmin(L(1), std::fabs(L(q.w))));
+  }
+  std::sort(theta.begin(), theta.end());
+  L d = 0;
+  for (int k = 0; k < n; ++k) {
+    const L t = theta[std::size_t(k)], cdf = (t - std::sin(t)) / std::numbers::pi_v<L>;
+    d = std::fmax(d, std::fmax(std::fabs(cdf - L(k) / n), std::fabs(L(k + 1) / n - cdf)));
+  }
+  return d;
+}
+template<class F, class G> L kolmogorov_smirnov_axis(G& g) {
+  constexpr int n = 100000;
+  std::vector<L> z(n);
+  for (int k = 0; k < n; ++k) z[std::size_t(k)] = L(rotate(hamilton::random_rotation<F>(g), vec3<F>{1, 0, 0}).z);
+  std::sort(z.begin(), z.end());
+  L d = 0;
+  for (int k = 0; k < n; ++k) {
+    const L cdf = (z[std::size_t(k)] + 1) / 2;
+    d = std::fmax(d, std::fmax(std::fabs(cdf - L(k) / n), std::fabs(L(k + 1) / n - cdf)));
+  }
+  return d;
+}
+template<class F> void random_rotations_are_uniform() {
+  const L critical = L(1.628) / std::sqrt(L(100000));
+  hamilton::splitmix64 g{20261216};
+  std::mt19937 m{12345};
+  const L angle_splitmix = kolmogorov_smirnov_angle<F>(g, true), angle_mt = kolmogorov_smirnov_angle<F>(m, true);
+  const L axis_splitmix = kolmogorov_smirnov_axis<F>(g), axis_mt = kolmogorov_smirnov_axis<F>(m);
+  std::mt19937 c{777};
+  const L cube = kolmogorov_smirnov_angle<F>(c, false);
+  INFO("KS distances (critical " << double(critical) << "): angle " << double(angle_splitmix) << ", " << double(angle_mt) << "; axis "
+                                 << double(axis_splitmix) << ", " << double(axis_mt) << "; the cube's angle " << double(cube));
+  CHECK(angle_splitmix <= critical);
+  CHECK(angle_mt <= critical);
+  CHECK(axis_splitmix <= critical);
+  CHECK(axis_mt <= critical);
+  CHECK(cube > critical);
+}
+
 }  // namespace
 
 // One ctest test each; the name says the oracle and the bound.
@@ -532,6 +616,8 @@ HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) takes û to v̂ within 24 eps 
                           from_two_vectors_takes_u_to_v)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) == Eigen setFromTwoVectors within 24 eps, û·v̂ >= -0.9",
                           from_two_vectors_matches_eigen)
+HAMILTON_TOOLKIT_PROPERTY("look_at(forward, up) takes -z to forward within 8 eps and +y to up's perpendicular part within 8 eps / sin α",
+                          look_at_points_the_camera)
 HAMILTON_TOOLKIT_PROPERTY("from_rotation_vector(r) == cos(θ/2) + r sin(θ/2)/θ (long double) within 4 eps and 6 eps |v|",
                           from_rotation_vector_matches_long_double)
 HAMILTON_TOOLKIT_PROPERTY("to_rotation_vector(q) == Eigen AngleAxis(q) angle * axis within 19 eps θ", to_rotation_vector_matches_eigen)
@@ -541,3 +627,10 @@ HAMILTON_TOOLKIT_PROPERTY("swing_twist(q, axis): swing * twist == q within 6 eps
                           swing_twist_recomposes)
 HAMILTON_TOOLKIT_PROPERTY("swing_twist at and near an undefined twist angle: identity twist, finite and unit",
                           swing_twist_at_an_undefined_twist)
+
+TEST_CASE("random_rotation (double): the angle and axis distributions are uniform rotations' (Kolmogorov-Smirnov, 1%, 10^5 samples)") {
+  random_rotations_are_uniform<double>();
+}
+TEST_CASE("random_rotation (float): the angle and axis distributions are uniform rotations' (Kolmogorov-Smirnov, 1%, 10^5 samples)") {
+  random_rotations_are_uniform<float>();
+}

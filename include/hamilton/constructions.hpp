@@ -1,14 +1,16 @@
 // hamilton/constructions.hpp: rotations made from vectors (the shortest arc from one direction to
-// another) and taken apart about an axis (swing and twist). Layer 7: includes quaternion.hpp,
-// vector.hpp and axis_angle.hpp.
+// another, a camera's look-at) and taken apart about an axis (swing and twist). Layer 7: includes
+// quaternion.hpp, vector.hpp, axis_angle.hpp and from_matrix.hpp.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "axis_angle.hpp"
 #include "concepts.hpp"
 #include "detail/norm.hpp"
 #include "detail/scalar.hpp"
+#include "from_matrix.hpp"
 #include "math/sqrt.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
@@ -69,6 +71,44 @@ template<real_field_scalar T> constexpr quaternion<T> from_two_vectors(const vec
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_two_vectors(const vec3<T>& u, const vec3<T>& v) {
   if (!(detail::is_direction(u) && detail::is_direction(v))) return std::nullopt;
   return detail::unit_vectors_rotation(detail::unchecked_normalize(u), detail::unchecked_normalize(v));
+}
+
+namespace detail {
+// f̂ × û for look_at, or a zero vector where it is rounding only (|f̂ × û| <= 4 eps: parallel)
+template<class T> constexpr bool is_look_at_pair(const vec3<T>& forward, const vec3<T>& up) {
+  if (!(is_direction(forward) && is_direction(up))) return false;
+  const vec3<T> s = cross(unchecked_normalize(forward), unchecked_normalize(up));
+  constexpr T e = 4 * std::numeric_limits<T>::epsilon();
+  return squared_norm(s) > e * e;
+}
+// The camera's axes as the columns of a rotation: right = f̂ × û (made perpendicular to f̂ again),
+// true up = right × f̂, and −f̂; from_matrix takes the nearest rotation of what rounding left.
+template<class T> constexpr quaternion<T> look_at_rotation(const vec3<T>& forward, const vec3<T>& up) {
+  const vec3<T> f = unchecked_normalize(forward), u = unchecked_normalize(up);
+  vec3<T> right = unchecked_normalize(cross(f, u));
+  right = unchecked_normalize(right - f * dot(right, f));
+  const vec3<T> true_up = cross(right, f);
+  const mat3<T> m{{{right.x, true_up.x, T(-f.x)}, {right.y, true_up.y, T(-f.y)}, {right.z, true_up.z, T(-f.z)}}};
+  return shepperd(orthogonal_polar_factor(m));
+}
+}  // namespace detail
+
+/** The orientation of a camera looking along `forward` with `up` above it, in OpenGL's camera
+ *  convention (gluLookAt's): the rotation that takes −z to forward's direction and +y to the
+ *  direction of up's part perpendicular to forward, so +x to forward × up (the camera's right).
+ *  conjugate(q) is the view rotation (world to camera). Any non-zero lengths.
+ *  Precondition: forward and up are finite, non-zero and not parallel (|f̂ × û| > 4 eps; if a
+ *  handler returns: NaN components); `try_look_at` is the checked form. */
+template<real_field_scalar T> constexpr quaternion<T> look_at(const vec3<T>& forward, const vec3<T>& up) {
+  if (!HAMILTON_CHECK(detail::is_look_at_pair(forward, up), "look_at: forward or up is zero, infinite or NaN, or they are parallel"))
+    return detail::all_nan<T>();
+  return detail::look_at_rotation(forward, up);
+}
+/** look_at(forward, up), or nullopt when forward or up is zero, infinite or NaN, or they are
+ *  parallel (|f̂ × û| <= 4 eps). */
+template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_look_at(const vec3<T>& forward, const vec3<T>& up) {
+  if (!detail::is_look_at_pair(forward, up)) return std::nullopt;
+  return detail::look_at_rotation(forward, up);
 }
 
 /** The parts of a rotation about an axis: q == swing * twist, twist a rotation about the axis and

@@ -1,8 +1,8 @@
 // tests/math/same_bits_rotation.cpp: the rotation tables of a user compute the same bits at
 // compile time and at run time: rotation matrices from an axis and an angle (the first 360
 // entries one degree apart), quaternion and complex products, rotate, slerp, normalize,
-// to_axis_angle, and the toolkit's from_matrix, Euler angles, from_two_vectors, rotation vectors and
-// swing_twist
+// to_axis_angle, and the toolkit's from_matrix, Euler angles, from_two_vectors, look_at, rotation
+// vectors, swing_twist and random rotations
 // (1024-entry constexpr tables against the same calls on opaque inputs).
 #include "same_bits.hpp"
 
@@ -223,6 +223,35 @@ template<class F> struct to_euler_case {
     return to_euler(hamilton::euler_sequence::all()[std::size_t(sequence)], q).angles;
   }
 };
+// look_at of random forward and up vectors (a pair that try_look_at refuses, parallel within float's
+// 4 eps, takes y or x as up instead: no direction is parallel to both)
+template<class F> struct look_at_case {
+  using scalar = F;
+  static constexpr std::array<vec3<F>, table_size> a = vectors<F>(71);
+  static constexpr std::array<vec3<F>, table_size> b = [] {
+    std::array<vec3<F>, table_size> v = vectors<F>(72);
+    for (std::size_t i = 0; i < table_size; ++i)
+      if (!hamilton::try_look_at(a[i], v[i]))
+        v[i] = hamilton::try_look_at(a[i], vec3<F>{F(0), F(1), F(0)}) ? vec3<F>{F(0), F(1), F(0)} : vec3<F>{F(1), F(0), F(0)};
+    return v;
+  }();
+  static constexpr quaternion<F> f(const vec3<F>& forward, const vec3<F>& up) { return look_at(forward, up); }
+};
+// random_rotation from splitmix64 seeded by the entry's number (as a scalar: the harness passes
+// scalars), and uniform_rotation's ends
+template<class F> struct random_rotation_case {
+  using scalar = F;
+  static constexpr std::array<F, table_size> a = [] {
+    std::array<F, table_size> v{};
+    for (std::size_t i = 0; i < table_size; ++i) v[i] = F(i);
+    return v;
+  }();
+  static constexpr std::array<F, table_size> b{};
+  static constexpr quaternion<F> f(F seed, F) {
+    hamilton::splitmix64 g{std::uint64_t(seed) * 7919u};
+    return hamilton::random_rotation<F>(g);
+  }
+};
 // The toolkit. from_two_vectors: v unrelated to u, or ±u scaled and nudged by 2^-k of |u| (nearly
 // parallel and nearly opposite), or exactly opposite
 template<class F> constexpr std::array<vec3<F>, table_size> second_vectors(const std::array<vec3<F>, table_size>& u, std::uint64_t seed) {
@@ -391,4 +420,16 @@ TEST_CASE("to_euler double: the compile-time table equals the run-time calls bit
 }
 TEST_CASE("to_euler float: the compile-time table equals the run-time calls bit for bit, gimbal lock included") {
   CHECK(same_bits::mismatches<to_euler_case<float>>() == 0);
+}
+TEST_CASE("look_at double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<look_at_case<double>>() == 0);
+}
+TEST_CASE("look_at float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<look_at_case<float>>() == 0);
+}
+TEST_CASE("random_rotation double: a table from splitmix64 seeds at compile time equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<random_rotation_case<double>>() == 0);
+}
+TEST_CASE("random_rotation float: a table from splitmix64 seeds at compile time equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<random_rotation_case<float>>() == 0);
 }

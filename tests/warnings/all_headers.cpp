@@ -25,6 +25,7 @@
 #include "hamilton/math/trig.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/random.hpp"
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
 #include "hamilton/rotation_vector.hpp"
@@ -168,6 +169,9 @@ template<class T> void real_field(const T& a, const T& b) {
   keep(from_euler("ZYX", u)); keep(euler_sequence::parse("xyz")); keep(euler_sequence("XYZ").name());
   keep(from_rotation_vector(u)); keep(to_rotation_vector(normalize(p)));
   keep(from_two_vectors(u, vec3<T>{b, a, b})); keep(try_from_two_vectors(u, vec3<T>{b, a, b})); keep(swing_twist(p, u));
+  keep(look_at(u, vec3<T>{b, a, b})); keep(try_look_at(u, vec3<T>{b, a, b}));
+  splitmix64 g{7};
+  keep(uniform_rotation(a, b, a)); keep(random_rotation<T>(g));
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
