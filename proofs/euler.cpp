@@ -5,6 +5,7 @@
 #include <hamilton/rotation.hpp>
 
 #include <numbers>
+#include <string_view>
 
 namespace {
 using namespace hamilton;
@@ -26,7 +27,8 @@ static_assert(euler_sequence("xyz").extrinsic() && euler_sequence("ZYX").intrins
               "lowercase is extrinsic, uppercase intrinsic; first = third is a proper Euler sequence");
 static_assert(euler_sequence::parse("XZX") == euler_sequence("XZX") && !euler_sequence::parse("xxz") && !euler_sequence::parse("xYz") &&
                   !euler_sequence::parse("abc") && !euler_sequence::parse("xy") && !euler_sequence::parse("xyzx") &&
-                  !euler_sequence::parse("xzz") && euler_sequence::parse("zyz")->name() == "zyz",
+                  !euler_sequence::parse("xzz") && *euler_sequence::parse("zyz") == euler_sequence("zyz") &&
+                  euler_sequence::parse(std::string_view("YXY")) == euler_sequence("YXY") && !euler_sequence::parse(std::string_view("xyz", 2)),
               "parse: nullopt for repeated consecutive axes, mixed case, other letters, other lengths");
 static_assert([] {
   const std::array<euler_sequence, 24> all = euler_sequence::all();

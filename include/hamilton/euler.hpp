@@ -3,9 +3,10 @@
 #pragma once
 
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <optional>
-#include <string_view>
+#include <type_traits>
 
 #include "concepts.hpp"
 #include "detail/scalar.hpp"
@@ -33,24 +34,42 @@ class euler_sequence {
  public:
   /** "xyz". */
   constexpr euler_sequence() = default;
-  consteval euler_sequence(const char* s) {  // NOLINT: implicit from a literal, as SciPy's seq
-    const std::optional<euler_sequence> p = parse(std::string_view(s));
-    if (!p) detail::invalid_euler_sequence_string();
-    *this = *p;
-  }
   /** The sequence the string names, or nullopt: three of x, y, z all lowercase or all uppercase,
-   *  no two consecutive ones equal. */
-  static constexpr std::optional<euler_sequence> parse(std::string_view s) {
-    if (s.size() != 3) return std::nullopt;
-    const bool upper = s[0] >= 'X' && s[0] <= 'Z';
+   *  no two consecutive ones equal. s is a std::string_view, a std::string (anything with size()
+   *  and operator[]) or a NUL-terminated C string; it is a template so that this header need not
+   *  include <string_view> (which alone made it a third slower to compile under GCC 12). */
+  template<class S>
+    requires(std::is_convertible_v<const S&, const char*> || requires(const S& t) {
+      { t.size() } -> std::convertible_to<std::size_t>;
+      { t[0] } -> std::convertible_to<char>;
+    })
+  static constexpr std::optional<euler_sequence> parse(const S& s) {
+    char c[3] = {};
+    if constexpr (std::is_convertible_v<const S&, const char*>) {
+      const char* p = s;
+      for (std::size_t n = 0; n < 3; ++n)
+        if ((c[n] = p[n]) == '\0') return std::nullopt;
+      if (p[3] != '\0') return std::nullopt;
+    } else {
+      if (std::size_t(s.size()) != 3) return std::nullopt;
+      for (std::size_t n = 0; n < 3; ++n) c[n] = char(s[n]);
+    }
+    const bool upper = c[0] >= 'X' && c[0] <= 'Z';
+    const char base = upper ? 'X' : 'x';
     int axes[3] = {};
     for (std::size_t n = 0; n < 3; ++n) {
-      const char base = upper ? 'X' : 'x';
-      if (!(s[n] >= base && s[n] <= base + 2)) return std::nullopt;
-      axes[n] = s[n] - base;
+      if (!(c[n] >= base && c[n] <= base + 2)) return std::nullopt;
+      axes[n] = c[n] - base;
     }
     if (axes[0] == axes[1] || axes[1] == axes[2]) return std::nullopt;
     return euler_sequence(axes[0], axes[1], axes[2], upper);
+  }
+  /** The sequence a string literal names (after parse), at compile time: a bad one is a compile
+   *  error. (Declared after parse, whose definition Clang needs first in constant evaluation.) */
+  consteval euler_sequence(const char* s) {  // NOLINT: implicit from a literal, as SciPy's seq
+    const std::optional<euler_sequence> p = parse(s);
+    if (!p) detail::invalid_euler_sequence_string();
+    *this = *p;
   }
   /** The 24 sequences: extrinsic Tait–Bryan (xyz xzy yxz yzx zxy zyx), extrinsic proper (xyx xzx
    *  yxy yzy zxz zyz), then the same intrinsic (uppercase). */
@@ -70,8 +89,8 @@ class euler_sequence {
   constexpr bool extrinsic() const { return !intrinsic_; }
   /** First axis = third (xyx, ZXZ...); otherwise Tait–Bryan (three different axes). */
   constexpr bool proper() const { return axes_[0] == axes_[2]; }
-  /** The three letters, as parse reads them. */
-  constexpr std::string_view name() const { return std::string_view(name_, 3); }
+  /** The three letters, as parse reads them, NUL-terminated: `std::string_view(s.name())`. */
+  constexpr const char* name() const { return name_; }
   friend constexpr bool operator==(const euler_sequence& a, const euler_sequence& b) {
     return a.intrinsic_ == b.intrinsic_ && a.axes_[0] == b.axes_[0] && a.axes_[1] == b.axes_[1] && a.axes_[2] == b.axes_[2];
   }
