@@ -12,6 +12,7 @@
 #include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
+#include "hamilton/motion.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/random.hpp"
 #include "hamilton/rational.hpp"

@@ -22,6 +22,7 @@
 #include <hamilton/from_matrix.hpp>
 #include <hamilton/functions.hpp>
 #include <hamilton/interpolation.hpp>
+#include <hamilton/motion.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/random.hpp>
 #include <hamilton/rational.hpp>
@@ -544,6 +545,9 @@ template<class F> void look_at_and_uniform_rotation_check_their_preconditions() 
   RC_ASSERT(contains(counter.last(), "uniform_rotation: a uniform is outside [0, 1]"));
   (void)hamilton::uniform_rotation(F(0), F(1), F(0.5));
   RC_ASSERT(counter.take() == 0);
+  (void)angular_velocity(*unit_quaternion<F>(), *unit_quaternion<F>(), F(0));
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "angular_velocity: dt is zero"));
 }
 
 template<class F> void rotation_vectors_check_their_preconditions() {
@@ -594,7 +598,7 @@ HAMILTON_BOTH_TYPES("try_from_two_vectors(u, v) == from_two_vectors(u, v) bit fo
                     try_from_two_vectors_is_from_two_vectors_for_good_vectors)
 HAMILTON_BOTH_TYPES("swing_twist about a zero, infinite or NaN axis calls the handler once and gives NaN parts",
                     swing_twist_about_a_bad_axis_calls_the_handler_once)
-HAMILTON_BOTH_TYPES("look_at of parallel, zero or NaN vectors and uniform_rotation of a uniform outside [0, 1] call the handler once",
+HAMILTON_BOTH_TYPES("look_at of parallel, zero or NaN vectors, uniform_rotation of a uniform outside [0, 1], angular_velocity with dt = 0 call the handler once",
                     look_at_and_uniform_rotation_check_their_preconditions)
 HAMILTON_BOTH_TYPES("from_matrix and nearest_rotation of a reflection, 2R, zero or a NaN entry call the handler once and give NaN",
                     from_matrix_of_a_non_rotation_calls_the_handler_once)

@@ -1,5 +1,5 @@
 // tests/toolkit.cpp: the rotation toolkit (from_matrix, Euler angles, from_two_vectors, look_at,
-// rotation vectors, swing_twist, random rotations), in
+// rotation vectors, integrate, swing_twist, random rotations), in
 // double and in float, against two oracles:
 //  - long double (a 64-bit significand on x86-64: 11 bits beyond double, 40 beyond float), which
 //    computes the exact construction of the SAME floating-point inputs to far below the bounds;
@@ -24,6 +24,7 @@
 #include <hamilton/constructions.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
+#include <hamilton/motion.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/random.hpp>
 #include <hamilton/rotation.hpp>
@@ -470,6 +471,36 @@ template<class F> void rotation_vector_round_trip() {
   RC_ASSERT(error <= 24 * eps<F>);
 }
 
+// integrate and angular_velocity --------------------------------------------------------------
+
+// N steps of integrate(q, ω, dt) with a constant ω against the closed form q0 · exp(N ω dt / 2)
+// (from_rotation_vector of N ω dt), the oracle: each step's product rounds by at most 4u + 2u on
+// unit factors and from_rotation_vector's 6 eps; the errors add, at most N (3 + 6) eps, in
+// practice a random walk (√N). Tolerance 9 N eps + the closed form's own 12 eps; |q| within
+// 4 N eps of 1. angular_velocity of one step gives ω back within 16 eps |ω| + 16 eps / dt
+// (to_rotation_vector's 10 eps θ, the product's 3 eps, over dt; |ω dt| <= 2 keeps θ below π).
+// Observed: 0.56 eps N (double), 0.49 (float); angular_velocity 1.7 and 2.0 eps (|ω| + 1/dt).
+template<class F> void integrate_matches_the_closed_form() {
+  const quaternion<F> q0 = *unit_quaternion<F>();
+  const vec3<F> direction = hamilton::normalize(*scaled_vec3<F>(0));
+  const F speed = std::ldexp(F(1), *rc::gen::inRange(-10, 4)), dt = std::ldexp(F(1), -*rc::gen::inRange(2, 12));
+  const vec3<F> omega = direction * speed;
+  const int n = *rc::gen::inRange(1, 1001);
+  quaternion<F> q = q0;
+  for (int k = 0; k < n; ++k) q = integrate(q, omega, dt);
+  const quaternion<F> closed = q0 * from_rotation_vector(omega * F(F(n) * dt));
+  RC_LOG() << "q0 " << q0 << ", omega " << omega << ", dt " << dt << ", " << n << " steps\nq " << q << "\nclosed form " << closed << '\n';
+  const L error = distance(widen(q), widen(closed));
+  worst_cases().record<F>("integrate: N steps - closed form, eps / N", double(error / (eps<F> * n)));
+  RC_ASSERT(error <= (9 * n + 12) * eps<F>);
+  RC_ASSERT(std::fabs(length_of(widen(q)) - 1) <= 4 * n * eps<F> + 4 * eps<F>);
+  RC_PRE(speed * dt <= F(2));
+  const vec3<F> back = angular_velocity(q0, integrate(q0, omega, dt), dt);
+  const L velocity_error = distance(widen(back), widen(omega));
+  worst_cases().record<F>("angular_velocity(q, integrate(q, w, dt)) - w, eps (|w| + 1/dt)", double(velocity_error / (eps<F> * (speed + 1 / L(dt)))));
+  RC_ASSERT(velocity_error <= 16 * eps<F> * (speed + 1 / L(dt)));
+}
+
 // swing_twist ----------------------------------------------------------------------------------
 
 // q = swing · twist for a unit q and any axis, checked in long double: the twist t of the same
@@ -623,6 +654,8 @@ HAMILTON_TOOLKIT_PROPERTY("from_rotation_vector(r) == cos(θ/2) + r sin(θ/2)/θ
 HAMILTON_TOOLKIT_PROPERTY("to_rotation_vector(q) == Eigen AngleAxis(q) angle * axis within 19 eps θ", to_rotation_vector_matches_eigen)
 HAMILTON_TOOLKIT_PROPERTY("to_rotation_vector(-q) == to_rotation_vector(q), and from_rotation_vector of it is ±q within 24 eps",
                           rotation_vector_round_trip)
+HAMILTON_TOOLKIT_PROPERTY("N steps of integrate(q, w, dt) == q exp(N w dt / 2) within (9 N + 12) eps; angular_velocity inverts a step",
+                          integrate_matches_the_closed_form)
 HAMILTON_TOOLKIT_PROPERTY("swing_twist(q, axis): swing * twist == q within 6 eps, twist about the axis, swing perpendicular (long double)",
                           swing_twist_recomposes)
 HAMILTON_TOOLKIT_PROPERTY("swing_twist at and near an undefined twist angle: identity twist, finite and unit",

@@ -24,6 +24,7 @@
 #include "hamilton/math/sqrt.hpp"
 #include "hamilton/math/trig.hpp"
 #include "hamilton/matrix.hpp"
+#include "hamilton/motion.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/random.hpp"
 #include "hamilton/rational.hpp"
@@ -172,6 +173,7 @@ template<class T> void real_field(const T& a, const T& b) {
   keep(look_at(u, vec3<T>{b, a, b})); keep(try_look_at(u, vec3<T>{b, a, b}));
   splitmix64 g{7};
   keep(uniform_rotation(a, b, a)); keep(random_rotation<T>(g));
+  keep(integrate(p, u, a)); keep(angular_velocity(p, q, a));
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
