@@ -65,7 +65,7 @@ constexpr bool round_trip_all(const vd& tait_bryan, const vd& proper_angles, dou
   return true;
 }
 static_assert(round_trip_all(vd{0.3, -0.7, 1.9}, vd{0.3, 2.2, -1.9}, 8 * eps) && round_trip_all(vd{-3.0, 1.5, 3.1}, vd{3.1, 0.01, -3.0}, 64 * eps),
-              "to_euler(s, from_euler(s, a)) == a in all 24 sequences, within 8 eps (64 eps 0.07 rad from gimbal lock, where it is ill-conditioned)");
+              "to_euler(s, from_euler(s, a)) == a in all 24 sequences, within 8 eps (64 eps 0.01 to 0.07 rad from gimbal lock, where it is ill-conditioned)");
 static_assert(close(to_euler("zyx", from_euler("zyx", vd{0, 1e-10, 0})).angles.y, 1e-10, 1e-10 * eps),
               "a small Tait–Bryan middle angle keeps its relative accuracy (1e-10 within 1 eps relative)");
 static_assert([] {
@@ -79,9 +79,13 @@ static_assert([] {
   }
   return true;
 }(), "at gimbal lock: flagged, the third angle 0, and from_euler of the angles is ±q within 4 eps, in all 24 sequences");
-static_assert(to_euler("xyz", -from_euler("xyz", angles)).angles.y == to_euler("xyz", from_euler("xyz", angles)).angles.y &&
-                  close(to_euler("xyz", -from_euler("xyz", angles)).angles, angles, 8 * eps),
-              "q and −q have the same angles");
+static_assert([] {
+  for (const euler_sequence s : euler_sequence::all()) {
+    const qd q = from_euler(s, s.proper() ? vd{0.3, 2.2, -1.9} : angles);
+    if (!(to_euler(s, -q).angles == to_euler(s, q).angles)) return false;
+  }
+  return true;
+}(), "q and −q have the same angles, bit for bit, in every sequence");
 static_assert(to_euler("xyz", qd::identity()).gimbal_lock == false && to_euler("xyx", qd::identity()).gimbal_lock &&
                   to_euler("xyx", qd::identity()).angles == vd{0, 0, 0} && to_euler("xyz", qd::identity()).angles == vd{0, 0, 0},
               "the identity: all zero; a gimbal lock for a proper sequence (middle angle 0), not for Tait–Bryan");

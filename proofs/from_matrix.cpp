@@ -63,7 +63,13 @@ static_assert([] {
 static_assert(!try_from_matrix(diagonal(1, 1, -1)).has_value() && !try_from_matrix(md{}).has_value() &&
                   !try_from_matrix(md::identity() * 2.0).has_value() && !try_from_matrix(diagonal(1, 1, 0.6)).has_value() &&
                   try_from_matrix(diagonal(1, 1, 0.8)).has_value() && *try_from_matrix(md::identity()) == qd::identity(),
-              "try_from_matrix: nullopt for a reflection, zero, 2I, a column shortened to 0.6 (0.64 − 1 < −1/2); not for 0.8");
+              "try_from_matrix: nullopt for a reflection, zero, 2I, a column shortened to 0.6 (0.36 − 1 < −1/2); not for 0.8");
+static_assert(!try_from_matrix(md{{{1e200, 0, 0}, {0, 1, 0}, {0, 0, 1}}}) &&
+                  !try_from_matrix(md{{{std::numeric_limits<double>::infinity(), 0, 0}, {0, 1, 0}, {0, 0, 1}}}) &&
+                  !try_from_matrix(md{{{1, 0, 0}, {0, std::numeric_limits<double>::quiet_NaN(), 0}, {0, 0, 1}}}) &&
+                  !try_from_matrix(md{{{0.71, -0.704, 0}, {0, 0.07, 0}, {0, 0, 1}}}),
+              "nullopt, in constant evaluation too, for huge, infinite and NaN entries, and for a nearly singular matrix whose "
+              "mᵀm − I is within 1/2 entrywise (its rows are not)");
 static_assert([] {
   const auto q = from_matrix(to_matrix(from_axis_angle(vec3<float>{1, 2, 3}, 2.0f)));
   const auto p = from_axis_angle(vec3<float>{1, 2, 3}, 2.0f);

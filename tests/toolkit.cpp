@@ -180,7 +180,8 @@ template<class F> void from_matrix_matches_eigen() {
 }
 
 // A drifted matrix M = R S, R = to_matrix(q) and S = I + E with E symmetric, |E_ij| <= 2^-k
-// (k from 3 to the precision: a sensor's drift down to round-off): M's orthogonal polar factor is
+// (k from 4, which keeps mᵀm − I's rows below 1/2, to the precision: a sensor's drift down to
+// round-off): M's orthogonal polar factor is
 // R exactly (M = R S, S symmetric positive definite), so from_matrix(M) is ±q but for rounding:
 // R's 2 eps, the product's 3u relative on entries of size about 1, which move the polar factor
 // by about as much (S is well conditioned), and each Newton–Schulz step's few eps. Tolerance
@@ -188,7 +189,7 @@ template<class F> void from_matrix_matches_eigen() {
 // Observed: 3.8 eps (double), 2.9 eps (float); the matrix 5.5 eps, 6 eps.
 template<class F> void from_matrix_of_a_drifted_matrix_is_its_nearest_rotation() {
   const quaternion<F> q = *any_rotation<F>();
-  const int k = *rc::gen::inRange(3, std::numeric_limits<F>::digits);
+  const int k = *rc::gen::inRange(4, std::numeric_limits<F>::digits);
   const F size = std::ldexp(F(1), -k);
   F e[6];
   for (F& x : e) x = size * *rc::gen::map(rc::gen::inRange(-1024, 1025), [](int n) { return F(n) / F(1024); });
@@ -208,8 +209,42 @@ template<class F> void from_matrix_of_a_drifted_matrix_is_its_nearest_rotation()
   RC_ASSERT(try_from_matrix(m).has_value());
 }
 
-// try_from_matrix refuses what is not near a rotation (det <= 0, or mᵀm more than 1/2 from I in
-// an entry), the oracle being that definition evaluated in long double: reflections −R, scaled
+// Every matrix try_from_matrix accepts gives a unit quaternion and an orthogonal nearest_rotation:
+// m = R diag(σ) V with σ² anywhere in the accepted [1/2, 3/2] (the ends included, where Newton–Schulz
+// needs its most steps, 6) and R, V rotations, so that mᵀm − I = Vᵀ (diag(σ²) − I) V has rows
+// summing to at most 1/2 only for some V: the others are refused, and then checked as refused.
+// The oracle for the accepted: |q| = 1 within 4 eps, and nearest_rotation(m)'s defect within 8 eps
+// (to_matrix-like rounding of its entries). Observed: |q| 0.75 eps (double), 0.99 eps (float);
+// defect 4.1 and 4.0 eps.
+template<class F> void from_matrix_of_every_accepted_matrix_is_unit() {
+  const hamilton::mat3<F> r = to_matrix(*unit_quaternion<F>()), v = to_matrix(*unit_quaternion<F>());
+  F sigma[3];
+  for (F& x : sigma) {
+    const int end = *rc::gen::inRange(0, 3);  // near 1/2, near 3/2, anywhere between
+    const F u = F(*rc::gen::inRange(0, 1 << 20)) / F(1 << 20);
+    x = std::sqrt(end == 0 ? F(0.5) + u * F(0x1p-20) : end == 1 ? F(1.5) - u * F(0x1p-20) : F(0.5) + u);
+  }
+  const hamilton::mat3<F> m = r * hamilton::mat3<F>{{{sigma[0], F(0), F(0)}, {F(0), sigma[1], F(0)}, {F(0), F(0), sigma[2]}}} * v;
+  const std::optional<quaternion<F>> q = try_from_matrix(m);
+  RC_CLASSIFY(q.has_value(), "accepted");
+  if (!q) return;
+  const hamilton::mat3<F> n = nearest_rotation(m);
+  L defect = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      L d = 0;
+      for (int k = 0; k < 3; ++k) d += L(n.m[k][i]) * n.m[k][j];
+      defect = std::fmax(defect, std::fabs(d - (i == j ? 1 : 0)));
+    }
+  RC_LOG() << "m " << m << "\nq " << *q << '\n';
+  worst_cases().record<F>("from_matrix of an accepted matrix: |q| - 1, eps", double(std::fabs(length_of(widen(*q)) - 1) / eps<F>));
+  worst_cases().record<F>("nearest_rotation of an accepted matrix: defect, eps", double(defect / eps<F>));
+  RC_ASSERT(std::fabs(length_of(widen(*q)) - 1) <= 4 * eps<F>);
+  RC_ASSERT(defect <= 8 * eps<F>);
+}
+
+// try_from_matrix refuses what is not near a rotation (det <= 0, or a row of mᵀm − I summing to
+// more than 1/2), the oracle being that definition evaluated in long double: reflections −R, scaled
 // rotations c R with c² − 1 beyond ±1/2, a column stretched, singular matrices; and it is
 // from_matrix, bit for bit, on what it accepts.
 template<class F> void try_from_matrix_refuses_what_is_not_a_rotation() {
@@ -221,13 +256,16 @@ template<class F> void try_from_matrix_refuses_what_is_not_a_rotation() {
   if (kind == 1) m = r * c;                                            // scaled
   if (kind == 2) for (int i = 0; i < 3; ++i) m.m[i][0] = r.m[i][0] * c;  // one column stretched
   if (kind == 3) for (int i = 0; i < 3; ++i) m.m[i][2] = m.m[i][0];      // singular: two equal columns
-  L defect = 0;
-  for (int i = 0; i < 3; ++i)
+  L defect = 0;  // the largest row sum of |mᵀm − I|
+  for (int i = 0; i < 3; ++i) {
+    L row = 0;
     for (int j = 0; j < 3; ++j) {
       L d = 0;
       for (int k = 0; k < 3; ++k) d += L(m.m[k][i]) * m.m[k][j];
-      defect = std::fmax(defect, std::fabs(d - (i == j ? 1 : 0)));
+      row += std::fabs(d - (i == j ? 1 : 0));
     }
+    defect = std::fmax(defect, row);
+  }
   const L det = L(m.m[0][0]) * (L(m.m[1][1]) * m.m[2][2] - L(m.m[1][2]) * m.m[2][1]) -
                 L(m.m[0][1]) * (L(m.m[1][0]) * m.m[2][2] - L(m.m[1][2]) * m.m[2][0]) +
                 L(m.m[0][2]) * (L(m.m[1][0]) * m.m[2][1] - L(m.m[1][1]) * m.m[2][0]);
@@ -304,6 +342,9 @@ template<class F> void to_euler_round_trips() {
   if (seq.proper()) RC_ASSERT(e.angles.y >= 0 && e.angles.y <= pi);
   else RC_ASSERT(std::fabs(e.angles.y) <= pi / 2);
   if (e.gimbal_lock) RC_ASSERT(e.angles.z == 0);
+  const hamilton::euler_angles<F> negated = to_euler(seq, -q);  // q and −q: the same angles, bit for bit
+  RC_ASSERT(negated.angles == e.angles);
+  RC_ASSERT(negated.gimbal_lock == e.gimbal_lock);
   const L error = rotation_distance(widen(from_euler(seq, e.angles)), widen(q));
   worst_cases().record<F>("from_euler(to_euler(q)) - (±q), eps", double(error / eps<F>));
   RC_ASSERT(error <= 12 * eps<F>);
@@ -346,8 +387,9 @@ template<class F> void to_euler_inverts_from_euler() {
 // the last scaling 3u. About 20u = 10 eps on the quaternion, which moves a rotated unit vector by
 // at most twice that. Tolerances: rotate(q, â) == b̂ within 24 eps, |q| = 1 within 4 eps, the axis
 // perpendicular to â and to b̂ within 12 eps (the shortest arc), and w >= 0.
-// Observed: 2.0 eps (double), 2.0 eps (float) for the rotation; 1.7 / 2.0 eps for |q|; 0.9 /
-// 1.1 eps for the perpendicularity.
+// Where v̂ = −û to rounding (|h| <= 4 eps) the deterministic perpendicular axis adds up to |h|.
+// Observed: 6.0 eps (double), 8.0 eps (float) for the rotation; 1.8 / 2.0 eps for |q|; 3.5 /
+// 4.0 eps for the perpendicularity.
 template<class F> void from_two_vectors_takes_u_to_v() {
   const vec3<F> u = *scaled_vec3<F>(max_exponent<F>);
   const vec3<F> v = *partner<F>(u, max_exponent<F>);
@@ -372,7 +414,7 @@ template<class F> void from_two_vectors_takes_u_to_v() {
 // with w >= 0, the same quaternion. Eigen's error: normalized() 3.5u each, c = â·b̂ within 3u,
 // s = √(2(1 + c)) within (3u/0.1 + 2u)/2 + u < 18u relatively for 1 + c >= 0.1, the vector
 // (â × b̂)/s within 3u + 18u + u: 22u = 11 eps. hamilton's 10 eps (above). Tolerance 24 eps.
-// Observed: 7.4 eps (double), 6.1 eps (float).
+// Observed: 7.4 eps (double), 7.5 eps (float).
 template<class F> void from_two_vectors_matches_eigen() {
   const vec3<F> u = *scaled_vec3<F>(max_eigen_exponent<F>), v = *partner<F>(u, max_eigen_exponent<F>);
   RC_PRE(!(v.x == 0 && v.y == 0 && v.z == 0));
@@ -635,11 +677,13 @@ HAMILTON_TOOLKIT_PROPERTY("from_matrix(to_matrix(q)) == ±q within 8 eps, w >= 0
 HAMILTON_TOOLKIT_PROPERTY("from_matrix(m) == Eigen Quaternion(m) within 8 eps (as ±q) for an orthogonal m", from_matrix_matches_eigen)
 HAMILTON_TOOLKIT_PROPERTY("from_matrix(R S), S symmetric positive definite near I: ±q of R within 16 eps, nearest_rotation R within 16 eps",
                           from_matrix_of_a_drifted_matrix_is_its_nearest_rotation)
-HAMILTON_TOOLKIT_PROPERTY("try_from_matrix(m) is nullopt exactly when det m <= 0 or m^T m is more than 1/2 from I (long double), else from_matrix(m)",
+HAMILTON_TOOLKIT_PROPERTY("from_matrix of any matrix try_from_matrix accepts (singular values up to its ends) is unit within 4 eps",
+                          from_matrix_of_every_accepted_matrix_is_unit)
+HAMILTON_TOOLKIT_PROPERTY("try_from_matrix(m) is nullopt exactly when det m <= 0 or a row of m^T m - I sums to more than 1/2 (long double), else from_matrix(m)",
                           try_from_matrix_refuses_what_is_not_a_rotation)
 HAMILTON_TOOLKIT_PROPERTY("from_euler(seq, a) == Eigen AngleAxis products within 14 eps (as ±q), all 24 sequences",
                           from_euler_matches_eigen)
-HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, q): canonical ranges, third angle 0 at gimbal lock, from_euler of it ±q within 12 eps",
+HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, q): canonical ranges, third angle 0 at gimbal lock, the same for -q, from_euler of it ±q within 12 eps",
                           to_euler_round_trips)
 HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, from_euler(seq, a)) == a within 16 eps / sin d (first, third) and 16 eps (middle), d the middle's distance from its ends",
                           to_euler_inverts_from_euler)

@@ -36,15 +36,16 @@ template<class T> constexpr vec3<T> perpendicular_of_unit(const vec3<T>& a) {
 // few eps relative to |h| or |d|. It is then made perpendicular to a by two Gram–Schmidt steps
 // (Kahan's "twice is enough", in Parlett, "The Symmetric Eigenvalue Problem", 1980), so that even an axis that is
 // only rounding (b = −a but for an ulp of length) is a perpendicular of a, for which the half turn
-// takes a to b within those few eps. If it is zero (b = ±a exactly, or a product that cancelled),
-// perpendicular_of_unit(a): the half turn about it for b = −a, nothing for b = a (|d| = 0).
+// takes a to b within those few eps. Where b = −a to rounding (|h| <= 4 eps: then every
+// perpendicular axis takes a to b within |h|) or the axis is zero (b = a exactly, or a product
+// that cancelled), perpendicular_of_unit(a): the half turn about it for b ≈ −a, nothing for b = a.
 template<class T> constexpr quaternion<T> unit_vectors_rotation(const vec3<T>& a, const vec3<T>& b) {
   const vec3<T> h = a + b, d = a - b;
   const T nh = norm(h), nd = norm(d);
   vec3<T> c = nh <= nd ? cross(a, h) : cross(d, a);
   c = c - a * dot(c, a);
   c = c - a * dot(c, a);
-  const vec3<T> n = is_zero(c) ? perpendicular_of_unit(a) : unchecked_normalize(c);
+  const vec3<T> n = is_zero(c) || nh <= 4 * std::numeric_limits<T>::epsilon() ? perpendicular_of_unit(a) : unchecked_normalize(c);
   const T r = T(1) / math::sqrt(nh * nh + nd * nd), s = nd * r;
   return {T(nh * r), T(n.x * s), T(n.y * s), T(n.z * s)};
 }
@@ -56,10 +57,11 @@ template<class T> constexpr quaternion<T> unit_vectors_rotation(const vec3<T>& a
  *  Robust where u × v is small: for nearly parallel and nearly opposite vectors the half angle's
  *  cosine and sine are |û + v̂|/2 and |û − v̂|/2, accurate to a few eps, and the axis is made
  *  perpendicular to û, so that rotate(q, û) == v̂ within a few eps for every pair (see
- *  detail::unit_vectors_rotation). For exactly opposite directions (v̂ = −û), where every
- *  perpendicular axis is a shortest arc, the axis is the deterministic û × e normalized, e the
- *  coordinate axis of û's smallest component in magnitude (the first of equal ones):
- *  `from_two_vectors(x, -x)` is the half turn about x × y = z, the quaternion k.
+ *  detail::unit_vectors_rotation). For opposite directions (v̂ = −û to rounding: |û + v̂| <= 4 eps,
+ *  as for every v = −c u), where every perpendicular axis is a shortest arc, the axis is the
+ *  deterministic û × e normalized, e the coordinate axis of û's smallest component in magnitude
+ *  (the first of equal ones): `from_two_vectors(x, -x)` is the half turn about x × y = z, the
+ *  quaternion k.
  *  Precondition: u and v are finite and not zero (if a handler returns: NaN components);
  *  `try_from_two_vectors` is the checked form. */
 template<real_field_scalar T> constexpr quaternion<T> from_two_vectors(const vec3<T>& u, const vec3<T>& v) {

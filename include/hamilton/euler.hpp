@@ -149,19 +149,24 @@ template<real_field_scalar T> constexpr quaternion<T> from_euler(euler_sequence 
  *  for q and −q. Method: Bernardes and Viollet 2022 ("Quaternion to Euler angles conversion: a
  *  direct, general and computationally efficient method", PLOS ONE 17(11)), with every angle an
  *  atan2 of well-conditioned terms (the second, 2 atan2(√(c² + d²), √(a² + b²)), and for
- *  Tait–Bryan sequences 2 atan2(4D, (s + r)²) with the difference of products D formed exactly,
- *  so that a small middle angle keeps its relative accuracy), not acos or asin of a rounded value.
- *  Gimbal lock, where the second angle is within 2 eps of its end of range (0 or π; ±π/2 for
- *  Tait–Bryan) and only the sum or difference of the other two is defined: `gimbal_lock` is set,
+ *  Tait–Bryan sequences 2 atan2(4D, (s + r)²) with the difference of products D formed with the
+ *  products' rounding errors kept (two_product), so that a small middle angle keeps its relative
+ *  accuracy), not acos or asin of a rounded value; q with w < 0 is negated first, so q and −q
+ *  give the same angles, bit for bit. Gimbal lock, where the second angle is within about 4 eps
+ *  of its end of range (0 or π; ±π/2 for Tait–Bryan: √(c² + d²) <= 2 eps √(a² + b²) or the
+ *  reverse) and only the sum or difference of the other two is defined: `gimbal_lock` is set,
  *  the third angle is 0 and the first takes the whole turn (SciPy's choice), and
  *  `from_euler(seq, to_euler(seq, q).angles) == ±q` still holds within a few ulps; no NaN.
- *  Precondition: q is unit (as for rotate; the formulas are scale-free, so if a handler returns,
- *  any non-zero q gives its direction's angles). */
-template<real_field_scalar T> constexpr euler_angles<T> to_euler(euler_sequence seq, const quaternion<T>& q) {
-  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_euler: q is not a unit quaternion", "|q|^2",
-                         squared_norm(q));
+ *  (SciPy flags gimbal lock up to 1e-7 from the end, where its arccos is that inaccurate; between
+ *  4 eps and 1e-7 hamilton gives the three angles, which rebuild q to a few ulps.)
+ *  Precondition: q is unit (as for rotate; if a handler returns, the formulas on q as it is,
+ *  scale-free but for overflow and underflow in D). */
+template<real_field_scalar T> constexpr euler_angles<T> to_euler(euler_sequence seq, const quaternion<T>& unit) {
+  HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(unit)), "to_euler: q is not a unit quaternion", "|q|^2",
+                         squared_norm(unit));
   namespace fp = math::detail;
   constexpr T eps = std::numeric_limits<T>::epsilon();
+  const quaternion<T> q = math::detail::sign_bit(unit.w) ? -unit : unit;  // q and −q: the same angles (w = −0 too)
   // Intrinsic: the extrinsic angles of the reversed sequence, reversed
   const bool intrinsic = seq.intrinsic();
   const int i = seq.axis(intrinsic ? 2 : 0), j = seq.axis(1);

@@ -27,11 +27,24 @@ template<class T> constexpr T orthogonality_defect(const mat3<T>& a) {
   return d;
 }
 
-// Close enough to a rotation for from_matrix: det > 0 and every entry of AᵀA within 1/2 of I's
-// (the singular values in [√(1/2), √(3/2)], where Newton–Schulz converges in at most 6 steps).
-// NaN and inf fail it.
+// Close enough to a rotation for from_matrix: every entry in [−2, 2] (compared first, so that
+// huge, infinite and NaN entries fail without arithmetic, which constant evaluation refuses on
+// them), det > 0, and every row of AᵀA − I summing to at most 1/2 in magnitude: that norm bounds
+// the symmetric AᵀA − I's eigenvalues, so the singular values are in [√(1/2), √(3/2)], where
+// Newton–Schulz converges in at most 6 steps. (A bound on each entry alone would not do: it
+// admits nearly singular matrices.)
 template<class T> constexpr bool is_near_rotation(const mat3<T>& a) {
-  return orthogonality_defect(a) <= T(1) / T(2) && determinant(a) > T(0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(T(-2) <= a.m[i][j] && a.m[i][j] <= T(2))) return false;
+  if (!(determinant(a) > T(0))) return false;
+  for (int i = 0; i < 3; ++i) {
+    T row = T(0);
+    for (int j = 0; j < 3; ++j)
+      row = T(row + absolute(T(T(a.m[0][i] * a.m[0][j] + a.m[1][i] * a.m[1][j] + a.m[2][i] * a.m[2][j]) - (i == j ? T(1) : T(0)))));
+    if (!(row <= T(1) / T(2))) return false;
+  }
+  return true;
 }
 
 // The orthogonal polar factor of A, its nearest orthogonal matrix in the Frobenius norm, a rotation
@@ -39,7 +52,8 @@ template<class T> constexpr bool is_near_rotation(const mat3<T>& a) {
 // X ← X (3I − XᵀX)/2, which needs no inverse and converges quadratically for ‖XᵀX − I‖ < 1
 // (the defect d becomes about 3d²/4). Stops when XᵀX is I within 4 eps (A orthogonal to rounding:
 // no step at all, the common case), or after the step from a defect below √eps, which leaves one
-// of about eps; at most 8 steps (6 from the precondition's worst defect, 1/2).
+// of about eps; at most 8 steps (6 from the precondition's worst case, singular values √(1/2) or
+// √(3/2)).
 template<class T> constexpr mat3<T> orthogonal_polar_factor(const mat3<T>& a) {
   constexpr T eps = std::numeric_limits<T>::epsilon();
   constexpr T root_eps = std::numeric_limits<T>::digits > 24 ? T(0x1p-26) : T(0x1p-12);
@@ -85,8 +99,9 @@ template<class T> constexpr quaternion<T> shepperd(const mat3<T>& r) {
 
 /** The rotation matrix nearest to m in the Frobenius norm: m's orthogonal polar factor (m itself
  *  when it is orthogonal to rounding), by the Newton–Schulz iteration X ← X (3I − XᵀX)/2.
- *  Precondition: m is near a rotation: det m > 0 and every entry of mᵀm within 1/2 of the
- *  identity's (if a handler returns: NaN entries); try_from_matrix tests the same. */
+ *  Precondition: m is near a rotation: det m > 0 and each row of mᵀm − I summing to at most 1/2
+ *  in magnitude, so its singular values are in [√(1/2), √(3/2)] (if a handler returns: NaN
+ *  entries); try_from_matrix tests the same. */
 template<real_field_scalar T> constexpr mat3<T> nearest_rotation(const mat3<T>& m) {
   if (!HAMILTON_CHECK(detail::is_near_rotation(m), "nearest_rotation: the matrix is not near a rotation")) {
     constexpr T nan = std::numeric_limits<T>::quiet_NaN();
@@ -101,15 +116,16 @@ template<real_field_scalar T> constexpr mat3<T> nearest_rotation(const mat3<T>& 
  *  (float round-off, a sensor) gives the quaternion of its nearest rotation (nearest_rotation:
  *  the orthogonal polar factor, nearest in the Frobenius norm); one orthogonal to rounding takes
  *  no iteration. `from_matrix(to_matrix(q)) == ±q` within a few ulps (tests/toolkit.cpp).
- *  Precondition: m is near a rotation (det m > 0, mᵀm within 1/2 of I entrywise; if a handler
- *  returns: NaN components); `try_from_matrix` is the checked form. */
+ *  Precondition: m is near a rotation (det m > 0, each row of mᵀm − I summing to at most 1/2 in
+ *  magnitude; if a handler returns: NaN components); `try_from_matrix` is the checked form. */
 template<real_field_scalar T> constexpr quaternion<T> from_matrix(const mat3<T>& m) {
   if (!HAMILTON_CHECK(detail::is_near_rotation(m), "from_matrix: the matrix is not near a rotation")) return detail::all_nan<T>();
   return detail::shepperd(detail::orthogonal_polar_factor(m));
 }
 /** from_matrix(m), or nullopt when m is not near a rotation: det m <= 0 (a reflection, a singular
- *  matrix), an entry of mᵀm more than 1/2 from the identity's (a scaled or sheared matrix), or a
- *  NaN or infinite entry. */
+ *  matrix), a row of mᵀm − I summing to more than 1/2 in magnitude (a scaled, sheared or nearly
+ *  singular matrix), or an entry outside [−2, 2] (huge, infinite or NaN: also in constant
+ *  evaluation, with comparisons only). */
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_matrix(const mat3<T>& m) {
   if (!detail::is_near_rotation(m)) return std::nullopt;
   return detail::shepperd(detail::orthogonal_polar_factor(m));

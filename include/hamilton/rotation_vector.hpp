@@ -43,14 +43,14 @@ template<real_field_scalar T> constexpr quaternion<T> from_rotation_vector(const
 }
 
 /** The rotation vector θu of a unit quaternion: θ in [0, π] the angle, u the unit axis; the same
- *  for q and −q (taken from the one with w ≥ 0: 2 log q; SciPy's `as_rotvec`, Eigen's
- *  `AngleAxis(q)`), so that `to_rotation_vector(from_rotation_vector(r)) == r` within a few ulps
- *  for |r| ≤ π. θu = v θ/|v| with θ = 2 atan2(|v|, w); near the identity θ/|v| = (2/w) atan(t)/t,
+ *  for q and −q but at w = ±0 (taken from the one with w ≥ 0: 2 log q; SciPy's `as_rotvec`,
+ *  Eigen's `AngleAxis(q)`), so that `to_rotation_vector(from_rotation_vector(r)) == r` within a
+ *  few ulps for |r| ≤ π. θu = v θ/|v| with θ = 2 atan2(|v|, w); near the identity θ/|v| = (2/w) atan(t)/t,
  *  t = |v|/w, by its series below t = 2⁻⁸ (no 0/0, accurate at 1e-10 rad); at θ = π exactly
  *  (w = ±0) the sign of v is kept. The identity gives the zero vector (v's signed zeros, doubled).
  *  Unlike `to_axis_angle`, whose angle is in [0, 2π] and which tells q from −q.
- *  Precondition: q is unit (as for `rotate`; if a handler returns: the same formula, which is
- *  scale-free but for q = 0, whose vector is NaN). */
+ *  Precondition: q is unit (as for `rotate`; if a handler returns: the same formula, scale-free
+ *  but for overflow and underflow (a subnormal w) and q = 0, whose vector is NaN). */
 template<real_field_scalar T> constexpr vec3<T> to_rotation_vector(const quaternion<T>& q) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(q)), "to_rotation_vector: q is not a unit quaternion",
                          "|q|^2", squared_norm(q));
