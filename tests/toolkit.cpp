@@ -24,6 +24,7 @@
 #include <hamilton/constructions.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
+#include <hamilton/interpolation.hpp>
 #include <hamilton/motion.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/random.hpp>
@@ -543,6 +544,31 @@ template<class F> void integrate_matches_the_closed_form() {
   RC_ASSERT(velocity_error <= 16 * eps<F> * (speed + 1 / L(dt)));
 }
 
+// squad ------------------------------------------------------------------------------------------
+
+// C¹ at the keys: for random keys q0..q3 and squad_tangent control points, the angular velocity at
+// q1 taken from segment 0's end and from segment 1's start by differences of step h differs by
+// O(h) (the one-sided differences' error), so the difference shrinks with h: from h = 2^-12 to
+// h = 2^-18 by at least 8 (64 for an exactly linear error; the rounding, eps/h, is below 1e-10
+// in double). Piecewise slerp, whose velocity jumps at the key, does not shrink (the test can
+// tell): checked where its jump is at least 0.01. double only (float's eps/h would be 2e-2).
+void squad_is_c1_at_the_keys() {
+  using F = double;
+  quaternion<F> k[4];
+  for (quaternion<F>& q : k) q = *unit_quaternion<F>();
+  for (int i = 1; i < 4; ++i)
+    if (dot(k[i - 1], k[i]) < 0) k[i] = -k[i];  // keys as animations keep them: each near the last
+  const quaternion<F> s0 = squad_tangent(k[0], k[0], k[1]), s1 = squad_tangent(k[0], k[1], k[2]), s2 = squad_tangent(k[1], k[2], k[3]);
+  auto rate = [](const quaternion<F>& a, const quaternion<F>& b, F h) { return widen(to_rotation_vector(conjugate(a) * b)) * L(1 / h); };
+  auto jump = [&](F h) { return distance(rate(squad(k[0], s0, s1, k[1], 1 - h), k[1], h), rate(k[1], squad(k[1], s1, s2, k[2], h), h)); };
+  auto plain_jump = [&](F h) { return distance(rate(slerp(k[0], k[1], 1 - h), k[1], h), rate(k[1], slerp(k[1], k[2], h), h)); };
+  const L coarse = jump(0x1p-12), fine = jump(0x1p-18);
+  RC_LOG() << "keys " << k[0] << ' ' << k[1] << ' ' << k[2] << ' ' << k[3] << "\njump at 2^-12 " << double(coarse) << ", at 2^-18 "
+           << double(fine) << "; slerp's " << double(plain_jump(0x1p-12)) << ", " << double(plain_jump(0x1p-18)) << '\n';
+  RC_ASSERT(fine <= coarse / 8 + L(1e-9));
+  if (plain_jump(0x1p-12) >= L(0.01)) RC_ASSERT(plain_jump(0x1p-18) > plain_jump(0x1p-12) / 2);
+}
+
 // swing_twist ----------------------------------------------------------------------------------
 
 // q = swing · twist for a unit q and any axis, checked in long double: the twist t of the same
@@ -710,4 +736,7 @@ TEST_CASE("random_rotation (double): the angle and axis distributions are unifor
 }
 TEST_CASE("random_rotation (float): the angle and axis distributions are uniform rotations' (Kolmogorov-Smirnov, 1%, 10^5 samples)") {
   random_rotations_are_uniform<float>();
+}
+TEST_CASE("squad with squad_tangent control points is C1 at the keys: the velocity jump shrinks with h, piecewise slerp's does not") {
+  rc::prop("squad is C1 at the keys", squad_is_c1_at_the_keys);
 }

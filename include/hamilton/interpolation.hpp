@@ -13,6 +13,7 @@
 #include "math/sqrt.hpp"
 #include "math/trig.hpp"
 #include "quaternion.hpp"
+#include "rotation_vector.hpp"
 
 namespace hamilton {
 
@@ -97,6 +98,29 @@ constexpr quaternion<T> slerp(const quaternion<T>& p, const quaternion<T>& q, co
     return p * T(turn.cos - turn.sin * T(T(b2 - a2) * k)) + r * cr;
   }
   return detail::slerp_uncommon(p, r, t);
+}
+
+/** Shoemake's spherical quadrangle interpolation ("Animating rotation with quaternion curves",
+ *  SIGGRAPH 1985): slerp(slerp(p, q, t), slerp(a, b, t), 2t(1 − t)), from p at t = 0 to q (or
+ *  −q, slerp's shorter arc) at t = 1, bent by the control points a and b. With a and b the
+ *  squad_tangent of the keys, consecutive segments join with a continuous angular velocity (C¹).
+ *  Preconditions: p, a, b, q unit (slerp's). */
+template<real_field_scalar T>
+constexpr quaternion<T> squad(const quaternion<T>& p, const quaternion<T>& a, const quaternion<T>& b, const quaternion<T>& q,
+                              const std::type_identity_t<T>& t) {
+  return slerp(slerp(p, q, t), slerp(a, b, t), T(T(2) * t) * T(T(1) - t));
+}
+
+/** squad's control point at the key `current` between `previous` and `next`:
+ *  current · exp(−(log(current⁻¹ next) + log(current⁻¹ previous))/4) (Shoemake), with the logs
+ *  taken the short way round (of ±, through to_rotation_vector: log q = r/2), so that the keys'
+ *  signs do not matter. For the first and last key, pass the key itself as its missing neighbour.
+ *  Preconditions: the three are unit (as for to_rotation_vector). */
+template<real_field_scalar T>
+constexpr quaternion<T> squad_tangent(const quaternion<T>& previous, const quaternion<T>& current, const quaternion<T>& next) {
+  const quaternion<T> inverse_current = conjugate(current);
+  const vec3<T> a = to_rotation_vector(inverse_current * next), b = to_rotation_vector(inverse_current * previous);
+  return current * from_rotation_vector(vec3<T>{T(-(a.x + b.x) / T(4)), T(-(a.y + b.y) / T(4)), T(-(a.z + b.z) / T(4))});
 }
 
 }  // namespace hamilton

@@ -174,6 +174,7 @@ template<class T> void real_field(const T& a, const T& b) {
   splitmix64 g{7};
   keep(uniform_rotation(a, b, a)); keep(random_rotation<T>(g));
   keep(integrate(p, u, a)); keep(angular_velocity(p, q, a));
+  keep(squad(p, q, p, q, a)); keep(squad_tangent(p, q, p));
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
