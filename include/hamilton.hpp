@@ -1,6 +1,7 @@
 // hamilton.hpp: the umbrella header for the core (layers 1-8); adapters are included apart.
 #pragma once
 
+#include "hamilton/attitude.hpp"
 #include "hamilton/axis_angle.hpp"
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"

@@ -2,7 +2,8 @@
 // tests/data/scipy_rotations.txt (written by scripts/scipy_test_vectors.py with SciPy 1.10.1, each
 // number a hexadecimal double, so SciPy's bits), for what Eigen lacks or spells differently: the
 // 24 Euler sequences in SciPy's canonical ranges and its gimbal-lock choice (the third angle 0),
-// from_matrix at 180° and near the identity, and as_rotvec. Nothing is installed at test time.
+// from_matrix at 180° and near the identity, as_rotvec, the weighted mean, align_vectors (Wahba's
+// problem) and Slerp. Nothing is installed at test time.
 //
 // Tolerances, with eps = 2^-52: both libraries are within a few eps of the exact value of the
 // same inputs, so each bound is the sum of two. Quaternions are compared as rotations (±q):
@@ -12,19 +13,24 @@
 // (the first and third are ill-conditioned by 1/sin d in both libraries), and the middle within
 // 16 eps plus SciPy 1.10's arccos error near the ends (below). Observed (GCC 12 and Clang 16):
 // printed with HAMILTON_TEST_WORST=1.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include <hamilton/attitude.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/from_matrix.hpp>
+#include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation_vector.hpp>
 
@@ -148,5 +154,88 @@ TEST_CASE("to_rotation_vector(q) == SciPy as_rotvec() within 8 eps relative, dow
     INFO("q " << q.w << ' ' << q.x << ' ' << q.y << ' ' << q.z);
     CHECK(error <= 8 * eps * length);
     CHECK(rotation_distance(from_rotation_vector(scipy), q) <= 8 * eps);
+  }
+}
+
+// The mean and align_vectors are top eigenvectors: an eigenvector moves by at most ‖δM‖ / gap
+// under a perturbation δM of its matrix (Davis and Kahan's sin θ theorem), so each tolerance is
+// the two libraries' ‖δM‖ over the gap that SciPy's data line states (relative to Σ wᵢ, or to
+// Σ wᵢ|fᵢ||tᵢ|). Forming Σ wᵢ qᵢ qᵢᵀ rounds each entry by (n + 2) eps of Σ wᵢ (n sums, the weight
+// times two components); the Jacobi rotations add a few eps of ‖M‖, as LAPACK's eigh does on
+// SciPy's side: tolerance 2 (n + 8) eps / gap. For Wahba's K, the directions (2 eps each), the
+// weights' quotients and the sums give (n + 6) eps of Σ eᵢ on each entry of B, and each entry of
+// K is a sum or difference of up to three of them: tolerance 8 (n + 8) eps / gap. Observed: below.
+TEST_CASE("mean(rotations, weights) == SciPy Rotation.mean(weights) within 2 (n + 8) eps / gap, whatever the inputs' signs; mean(rotations) where the weights are 1") {
+  const std::vector<vector_line> lines = read_vectors("mean");
+  REQUIRE(lines.size() == 24);
+  for (const vector_line& line : lines) {
+    const std::vector<double>& v = line.numbers;
+    const std::size_t n = std::size_t(v[0]);
+    REQUIRE(v.size() == 1 + n + 4 * n + 4 + 1);
+    const std::vector<double> weights(v.begin() + 1, v.begin() + 1 + std::ptrdiff_t(n));
+    std::vector<quaternion<double>> rotations;
+    for (std::size_t i = 0; i < n; ++i) rotations.push_back(quaternion_at(v, 1 + n + 4 * i));
+    const quaternion<double> scipy = quaternion_at(v, 1 + 5 * n);
+    const double gap = v.back();
+    const quaternion<double> h = mean(rotations, weights);
+    const double error = rotation_distance(h, scipy), tolerance = 2 * double(n + 8) * eps / gap;
+    worst_cases().record<double>("mean vs SciPy, eps * gap", error * gap / eps);
+    INFO("n " << n << " gap " << gap << " hamilton " << h.w << ' ' << h.x << ' ' << h.y << ' ' << h.z << " SciPy " << scipy.w << ' '
+              << scipy.x << ' ' << scipy.y << ' ' << scipy.z);
+    CHECK(error <= tolerance);
+    CHECK(h.w >= 0);
+    if (std::all_of(weights.begin(), weights.end(), [](double w) { return w == 1; })) CHECK(mean(rotations) == h);
+  }
+}
+
+TEST_CASE("align_vectors(from, to, weights) == SciPy align_vectors(to, from, weights) within 8 (n + 8) eps / gap, lengths from 1e-3 to 1e3 and noise; the accelerometer and magnetometer fix") {
+  constexpr double root_eps = 0x1p-26;
+  const std::vector<vector_line> lines = read_vectors("align");
+  REQUIRE(lines.size() == 25);
+  int well_posed = 0;
+  for (const vector_line& line : lines) {
+    const std::vector<double>& v = line.numbers;
+    const std::size_t n = std::size_t(v[0]);
+    REQUIRE(v.size() == 1 + n + 6 * n + 4 + 1);
+    const std::vector<double> weights(v.begin() + 1, v.begin() + 1 + std::ptrdiff_t(n));
+    std::vector<vec3<double>> from, to;
+    for (std::size_t i = 0; i < n; ++i) {
+      from.push_back({v[1 + n + 3 * i], v[2 + n + 3 * i], v[3 + n + 3 * i]});
+      to.push_back({v[1 + 4 * n + 3 * i], v[2 + 4 * n + 3 * i], v[3 + 4 * n + 3 * i]});
+    }
+    const quaternion<double> scipy = quaternion_at(v, 1 + 7 * n);
+    const double gap = v.back();
+    const quaternion<double> h = align_vectors(from, to, weights);
+    const double error = rotation_distance(h, scipy), tolerance = 8 * double(n + 8) * eps / gap;
+    worst_cases().record<double>("align_vectors vs SciPy, eps * gap", error * gap / eps);
+    INFO("n " << n << " gap " << gap << " hamilton " << h.w << ' ' << h.x << ' ' << h.y << ' ' << h.z << " SciPy " << scipy.w << ' '
+              << scipy.x << ' ' << scipy.y << ' ' << scipy.z);
+    CHECK(error <= tolerance);
+    CHECK(h.w >= 0);
+    // try_align_vectors refuses a gap at most √eps of Σ eᵢ; SciPy's gap and ours differ by the
+    // rounding above, so only gaps clear of the threshold by a factor 2 are checked
+    const std::optional<quaternion<double>> checked = try_align_vectors(from, to, weights);
+    if (gap > 2 * root_eps) {
+      CHECK((checked && *checked == h));
+      ++well_posed;
+    } else if (gap < root_eps / 2) {
+      CHECK(!checked);
+    }
+  }
+  CHECK(well_posed >= 20);
+}
+
+TEST_CASE("slerp(p, q, t) == SciPy Slerp([0, 1], [p, q])(t) within 8 eps (as ±q)") {
+  const std::vector<vector_line> lines = read_vectors("slerp");
+  REQUIRE(lines.size() == 32);
+  for (const vector_line& line : lines) {
+    const std::vector<double>& v = line.numbers;
+    const double t = v[0];
+    const quaternion<double> p = quaternion_at(v, 1), q = quaternion_at(v, 5), scipy = quaternion_at(v, 9);
+    const quaternion<double> h = slerp(p, q, t);
+    const double error = rotation_distance(h, scipy);
+    worst_cases().record<double>("slerp vs SciPy Slerp, eps", error / eps);
+    INFO("t " << t << " p " << p.w << ' ' << p.x << ' ' << p.y << ' ' << p.z << " q " << q.w << ' ' << q.x << ' ' << q.y << ' ' << q.z);
+    CHECK(error <= 8 * eps);
   }
 }

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "concepts.hpp"
+#include "detail/range.hpp"
 #include "detail/scalar.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -61,25 +62,6 @@ template<ring_scalar T> HAMILTON_INLINE constexpr vec3<T> rotate(const quaternio
                          squared_norm(q));
   return detail::unchecked_rotate(q, v);
 }
-
-namespace detail {
-// A contiguous range of E: a built-in array, or data() and size() as std::span, std::vector and
-// std::array have. (Not std::span itself: <span> alone made the umbrella header 15% slower to
-// compile under GCC 12.)
-template<class R, class E> concept contiguous_range_of =
-    (std::is_array_v<R> && std::is_convertible_v<std::remove_extent_t<R>*, E*>) || requires(R& r) {
-      { r.data() } -> std::convertible_to<E*>;
-      { r.size() } -> std::convertible_to<std::size_t>;
-    };
-template<class R> constexpr auto* range_data(R& r) {
-  if constexpr (std::is_array_v<R>) return r + 0;
-  else return r.data();
-}
-template<class R> constexpr std::size_t range_size(const R& r) {
-  if constexpr (std::is_array_v<R>) return std::extent_v<R>;
-  else return std::size_t(r.size());
-}
-}  // namespace detail
 
 /** rotate(q, in[i]) into out[i] for every i (a point cloud, the vertices of a mesh): the same
  *  bits as the calls one at a time, with q's precondition checked once (where checks are on),

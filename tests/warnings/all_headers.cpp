@@ -8,6 +8,7 @@
 // named on a `// not covered: hamilton/x.hpp (why)` line (warnings.every_header checks).
 #include "hamilton.hpp"
 #include "hamilton/adapters/std_complex.hpp"
+#include "hamilton/attitude.hpp"
 #include "hamilton/axis_angle.hpp"
 #include "hamilton/complex.hpp"
 #include "hamilton/concepts.hpp"
@@ -175,6 +176,14 @@ template<class T> void real_field(const T& a, const T& b) {
   keep(uniform_rotation(a, b, a)); keep(random_rotation<T>(g));
   keep(integrate(p, u, a)); keep(angular_velocity(p, q, a));
   keep(squad(p, q, p, q, a)); keep(squad_tangent(p, q, p));
+  {
+    const quaternion<T> rotations[2] = {p, q};
+    const T weights[2] = {a, b};
+    const vec3<T> from[2] = {u, u}, to[2] = {u, u};
+    keep(mean(rotations)); keep(mean(rotations, weights));
+    keep(align_vectors(from, to)); keep(align_vectors(from, to, weights));
+    keep(try_align_vectors(from, to)); keep(try_align_vectors(from, to, weights));
+  }
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
