@@ -26,6 +26,7 @@ hamilton_add_example(exact_rotation)
 hamilton_add_example(complex_plane WRITES complex_plane.svg)
 hamilton_add_example(rotate_box WRITES rotate_box.svg)
 hamilton_add_example(slerp_poses WRITES slerp_poses.svg)
+hamilton_add_example(rotation_table WRITES rotation_table.h)
 
 if(hamilton_multi_config)
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples-$<CONFIG>.list CONTENT "${hamilton_examples}")

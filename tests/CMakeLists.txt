@@ -32,6 +32,31 @@ hamilton_find_mpfr(missing)  # MPFR, the high-precision oracle of rotations.cpp
 
 add_subdirectory(consumer)
 add_subdirectory(warnings)
+
+# The compile-time rotation table as a firmware build takes it (needs no package): the example
+# examples/rotation_table, run at build time, writes it as a C header; rotation_table_header.cpp
+# includes that header and checks, at run time, that it holds the bits of the same calls made at
+# run time (rotation_table.header_same_bits); and the header compiles as C99, -pedantic-errors
+# (rotation_table.header_is_c99; with this build's compiler, as -x c).
+if(HAMILTON_BUILD_EXAMPLES)
+  set(hamilton_table_dir ${CMAKE_CURRENT_BINARY_DIR}/rotation_table)
+  add_custom_command(OUTPUT ${hamilton_table_dir}/rotation_table.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${hamilton_table_dir}
+    COMMAND hamilton_example_rotation_table ${hamilton_table_dir}/rotation_table.h
+    DEPENDS hamilton_example_rotation_table
+    COMMENT "examples/rotation_table: writing the table as a C header" VERBATIM)
+  add_executable(hamilton_test_rotation_table_header rotation_table_header.cpp ${hamilton_table_dir}/rotation_table.h)
+  target_include_directories(hamilton_test_rotation_table_header PRIVATE ${hamilton_table_dir})
+  target_link_libraries(hamilton_test_rotation_table_header PRIVATE hamilton::hamilton hamilton_project_options)
+  add_test(NAME rotation_table.header_same_bits COMMAND hamilton_test_rotation_table_header)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    # The header as the main file: Clang's -Wunused-const-variable, which only looks at the main
+    # file, would otherwise take its unused tables for an error
+    add_test(NAME rotation_table.header_is_c99
+      COMMAND ${CMAKE_CXX_COMPILER} -x c -std=c99 -pedantic-errors -Wall -Wextra -Werror -Wno-unused-const-variable
+        -fsyntax-only ${hamilton_table_dir}/rotation_table.h)
+  endif()
+endif()
 if(missing)
   if(Catch2_FOUND)
     hamilton_skip_or_fail(HAMILTON_BUILD_TESTS "property tests" ${missing})
