@@ -92,6 +92,8 @@ hamilton_add_property_test(hamilton_test_preconditions preconditions.cpp)
 # The rotation toolkit (from_two_vectors, rotation vectors, swing_twist) against long double and Eigen
 hamilton_add_property_test(hamilton_test_toolkit toolkit.cpp LIBRARIES Eigen3::Eigen)
 # ... and against SciPy's Rotation: committed test vectors (scripts/scipy_test_vectors.py wrote them)
+# mean and align_vectors against Eigen's eigensolver and SVD in long double
+hamilton_add_property_test(hamilton_test_attitude attitude.cpp LIBRARIES Eigen3::Eigen)
 hamilton_add_property_test(hamilton_test_scipy scipy.cpp)
 target_compile_definitions(hamilton_test_scipy PRIVATE HAMILTON_SCIPY_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/scipy_rotations.txt")
 
