@@ -19,4 +19,5 @@
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
 #include "hamilton/rotation_vector.hpp"
+#include "hamilton/symmetry.hpp"
 #include "hamilton/vector.hpp"

@@ -31,6 +31,7 @@
 #include "hamilton/rational.hpp"
 #include "hamilton/rotation.hpp"
 #include "hamilton/rotation_vector.hpp"
+#include "hamilton/symmetry.hpp"
 #include "hamilton/vector.hpp"
 
 #include <complex>
@@ -184,6 +185,8 @@ template<class T> void real_field(const T& a, const T& b) {
     keep(align_vectors(from, to)); keep(align_vectors(from, to, weights));
     keep(try_align_vectors(from, to)); keep(try_align_vectors(from, to, weights));
   }
+  keep(tetrahedral_group<T>()); keep(octahedral_group<T>()); keep(icosahedral_group<T>());
+  keep(octahedral_group_matrices());
   keep(exp(p)); keep(log(p)); keep(pow(p, a)); keep(sqrt(p));
   const complex<T> c{a, b}, d{b, a};
   keep(abs(c)); keep(arg(c)); keep(polar(a, b));
