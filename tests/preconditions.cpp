@@ -12,9 +12,11 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <rapidcheck/catch.h>
 
+#include <hamilton/attitude.hpp>
 #include <hamilton/axis_angle.hpp>
 #include <hamilton/complex.hpp>
 #include <hamilton/constructions.hpp>
@@ -587,6 +589,50 @@ HAMILTON_BOTH_TYPES("try_from_axis_angle(0, θ) is nullopt and try_from_axis_ang
                     try_from_axis_angle_is_nullopt_for_a_zero_axis_and_from_axis_angle_elsewhere)
 HAMILTON_BOTH_TYPES("normalize(q) and try_normalize(q) with a NaN component are NaN in every component, no handler call",
                     normalize_of_a_nan_is_nan)
+// mean and align_vectors: an empty range, a non-unit rotation, sizes that differ, a negative or
+// NaN weight, a degenerate problem each call the handler once, with the documented result; good
+// arguments call nothing.
+template<class F> void mean_and_align_vectors_check_their_preconditions() {
+  const quaternion<F> p = *unit_quaternion<F>(), q = *unit_quaternion<F>();
+  const std::vector<quaternion<F>> two{p, q};
+  precondition_counter counter;
+  (void)mean(two);
+  (void)mean(two, std::vector<F>{F(1), F(2)});
+  RC_ASSERT(counter.take() == 0);
+  RC_ASSERT(mean(std::vector<quaternion<F>>{}) == quaternion<F>::identity());
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "mean: there are no rotations"));
+  (void)mean(std::vector<quaternion<F>>{p, q * F(2)});
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "mean: a rotation is not a unit quaternion"));
+  const int kind = *rc::gen::inRange(0, 3);
+  const std::vector<F> bad = kind == 0 ? std::vector<F>{F(1), F(-1)} : kind == 1 ? std::vector<F>{F(1), std::numeric_limits<F>::quiet_NaN()}
+                                                                               : std::vector<F>{F(0), F(0)};
+  RC_ASSERT(mean(two, bad) == quaternion<F>::identity());
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "mean: a weight is negative, NaN or infinite, or none is positive"));
+  (void)mean(two, std::vector<F>{F(1)});
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "mean: the weights and the rotations differ in number"));
+
+  const std::vector<vec3<F>> from{vec3<F>{F(1), F(0), F(0)}, vec3<F>{F(0), F(1), F(0)}};
+  const std::vector<vec3<F>> to{rotate(p, from[0]), rotate(p, from[1])};
+  (void)align_vectors(from, to);
+  (void)align_vectors(from, to, std::vector<F>{F(1), F(3)});
+  RC_ASSERT(counter.take() == 0);
+  const std::vector<vec3<F>> parallel{from[0], from[0] * F(2)};
+  const quaternion<F> degenerate = align_vectors(parallel, std::vector<vec3<F>>{to[0], to[0]});
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(contains(counter.last(), "align_vectors: the problem is degenerate"));
+  RC_ASSERT(std::fabs(squared_norm(degenerate) - F(1)) <= 4 * std::numeric_limits<F>::epsilon());  // still a rotation
+  RC_ASSERT(align_vectors(from, std::vector<vec3<F>>{to[0]}) == quaternion<F>::identity());
+  RC_ASSERT(counter.take() == 1);
+  (void)align_vectors(from, to, bad);
+  RC_ASSERT(counter.take() == 1);
+  RC_ASSERT(!try_align_vectors(from, to, bad) && !try_align_vectors(parallel, to));
+  RC_ASSERT(counter.take() == 0);
+}
+
 HAMILTON_BOTH_TYPES("from_axis_angle with a NaN or infinite angle is all NaN; with a NaN axis component (one handler call) x, y, z are NaN and w is cos(θ/2)",
                     from_axis_angle_of_a_nan_is_nan)
 HAMILTON_BOTH_TYPES("slerp with a NaN in p, q or t is all NaN, but exactly p at t = 0 and q at t = 1; no handler call",
@@ -602,6 +648,8 @@ HAMILTON_BOTH_TYPES("look_at of parallel, zero or NaN vectors, uniform_rotation 
                     look_at_and_uniform_rotation_check_their_preconditions)
 HAMILTON_BOTH_TYPES("from_matrix and nearest_rotation of a reflection, 2R, zero or a NaN entry call the handler once and give NaN",
                     from_matrix_of_a_non_rotation_calls_the_handler_once)
+HAMILTON_BOTH_TYPES("mean and align_vectors with an empty range, a non-unit rotation, differing sizes, a bad weight or a degenerate problem call the handler once; try_align_vectors none",
+                    mean_and_align_vectors_check_their_preconditions)
 HAMILTON_BOTH_TYPES("to_rotation_vector and to_euler of a non-unit q and from_rotation_vector of a NaN or infinite r call the handler once",
                     rotation_vectors_check_their_preconditions)
 

@@ -237,6 +237,37 @@ template<class F> struct look_at_case {
   }();
   static constexpr quaternion<F> f(const vec3<F>& forward, const vec3<F>& up) { return look_at(forward, up); }
 };
+// mean: three rotations near q (one negated), weighted 1, w and 1/2, w in [0, 2]: the Jacobi
+// sweeps run at compile time and at run time alike
+template<class F> struct mean_case {
+  using scalar = F;
+  static constexpr std::array<quaternion<F>, table_size> a = unit_quaternions<F>(80);
+  static constexpr std::array<F, table_size> b = [] {
+    std::array<F, table_size> v{};
+    rng r{81};
+    for (F& x : v) x = uniform<F>(r, 0, 2);
+    return v;
+  }();
+  static constexpr quaternion<F> f(const quaternion<F>& q, F w) {
+    const quaternion<F> s1 = normalize(quaternion<F>{F(1), F(0.1), F(-0.05), F(0.2)}), s2 = normalize(quaternion<F>{F(1), F(-0.3), F(0.1), F(0)});
+    const std::array<quaternion<F>, 3> r{q, q * s1, -(q * s2)};
+    return mean(r, std::array<F, 3>{F(1), w, F(0.5)});
+  }
+};
+// align_vectors of u, v and u × v observed turned by a fixed rotation, v's observation off by a
+// little (a problem with no exact solution); try_ with the identity where it is degenerate
+template<class F> struct align_vectors_case {
+  using scalar = F;
+  static constexpr std::array<vec3<F>, table_size> a = vectors<F>(82);
+  static constexpr std::array<vec3<F>, table_size> b = vectors<F>(83);
+  static constexpr quaternion<F> f(const vec3<F>& u, const vec3<F>& v) {
+    const quaternion<F> r = normalize(quaternion<F>{F(0.5), F(-1), F(2), F(0.25)});
+    const vec3<F> w = cross(u, v);
+    const std::array<vec3<F>, 3> from{u, v, w};
+    const std::array<vec3<F>, 3> to{rotate(r, u), rotate(r, v) + vec3<F>{F(0.01), F(-0.02), F(0.005)}, rotate(r, w)};
+    return hamilton::try_align_vectors(from, to).value_or(quaternion<F>::identity());
+  }
+};
 // random_rotation from splitmix64 seeded by the entry's number (as a scalar: the harness passes
 // scalars), and uniform_rotation's ends
 template<class F> struct random_rotation_case {
@@ -432,4 +463,16 @@ TEST_CASE("random_rotation double: a table from splitmix64 seeds at compile time
 }
 TEST_CASE("random_rotation float: a table from splitmix64 seeds at compile time equals the run-time calls bit for bit") {
   CHECK(same_bits::mismatches<random_rotation_case<float>>() == 0);
+}
+TEST_CASE("mean double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<mean_case<double>, 32>() == 0);
+}
+TEST_CASE("mean float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<mean_case<float>, 32>() == 0);
+}
+TEST_CASE("align_vectors double: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<align_vectors_case<double>, 32>() == 0);
+}
+TEST_CASE("align_vectors float: the compile-time table equals the run-time calls bit for bit") {
+  CHECK(same_bits::mismatches<align_vectors_case<float>, 32>() == 0);
 }
