@@ -14,6 +14,7 @@ template<class T> struct kernels {
 
   static Q to_native(const quat<T>& q) { return Q(q.w, q.x, q.y, q.z); }
   static V to_native(const vec<T>& v) { return v; }
+  static M to_native(const mat<T>& m) { return m; }
   static quat<T> common(const Q& q) { return {q.R_component_1(), q.R_component_2(), q.R_component_3(), q.R_component_4()}; }
   static vec<T> common(const V& v) { return v; }
   static mat<T> common(const M& m) { return m; }

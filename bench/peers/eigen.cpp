@@ -7,6 +7,7 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -23,6 +24,12 @@ template<class T> struct kernels {
 
   static Q to_native(const quat<T>& q) { return Q(q.w, q.x, q.y, q.z); }
   static V to_native(const vec<T>& v) { return V(v.x, v.y, v.z); }
+  static M to_native(const mat<T>& m) {
+    M r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = m.m[i][j];
+    return r;
+  }
   static quat<T> common(const Q& q) { return {q.w(), q.x(), q.y(), q.z()}; }
   static vec<T> common(const V& v) { return {v.x(), v.y(), v.z()}; }
   static mat<T> common(const M& m) {
@@ -75,6 +82,42 @@ template<class T> struct kernels {
       const Eigen::AngleAxis<T> a(q[i]);
       axis[i] = a.axis();
       angle[i] = a.angle();
+    }
+  }
+  static void from_matrix(const M* m, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = Q(m[i]);
+  }
+  // Eigen's Euler angles are those of a matrix: (a0, a1, a2) with R = AngleAxis(a0, Z)
+  // AngleAxis(a1, Y) AngleAxis(a2, X), the same rotation as intrinsic ZYX, but with a0 in [0, pi]
+  // (hamilton's yaw is in [-pi, pi], pitch in [-pi/2, pi/2]): compared as rotations.
+  static void to_euler(const Q* q, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = q[i].toRotationMatrix().eulerAngles(2, 1, 0);
+  }
+  static void from_euler(const V* angles, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      r[i] = Eigen::AngleAxis<T>(angles[i].x(), V::UnitZ()) * Eigen::AngleAxis<T>(angles[i].y(), V::UnitY()) *
+             Eigen::AngleAxis<T>(angles[i].z(), V::UnitX());
+  }
+  static void from_two_vectors(const V* from, const V* to, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = Q::FromTwoVectors(from[i], to[i]);
+  }
+  // No exponential map in Eigen: q AngleAxis(|omega| dt, omega / |omega|), q itself for omega = 0
+  static void integrate(const Q* q, const V* omega, T dt, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const V rv = omega[i] * dt;
+      const T theta = rv.norm();
+      r[i] = theta > T(0) ? Q(q[i] * Q(Eigen::AngleAxis<T>(theta, rv / theta))) : q[i];
+    }
+  }
+  // No mean in Eigen: the top eigenvector of M = sum of c c^T over the coefficient vectors (x, y,
+  // z, w), by SelfAdjointEigenSolver (eigenvalues in increasing order: the last column)
+  static void mean16(const Q* c, Q* r, std::size_t n) {
+    using M4 = Eigen::Matrix<T, 4, 4>;
+    for (std::size_t i = 0; i < n; ++i) {
+      M4 sum = M4::Zero();
+      for (std::size_t k = 0; k < mean_count; ++k) sum += c[mean_count * i + k].coeffs() * c[mean_count * i + k].coeffs().transpose();
+      const Eigen::SelfAdjointEigenSolver<M4> solver(sum);
+      r[i].coeffs() = solver.eigenvectors().col(3);
     }
   }
 };

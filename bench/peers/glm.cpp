@@ -2,6 +2,9 @@
 // configuration (no GLM_FORCE_INTRINSICS: scalar code). GLM's quat(w, x, y, z) stores x, y, z,
 // w; its matrices are column-major (m[column][row]).
 #include <glm/gtc/quaternion.hpp>
+// glm::rotation (from two vectors) is in the "experimental" extensions
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtx/quaternion.hpp>
 
 #include "suite.hpp"
 
@@ -14,6 +17,12 @@ template<class T> struct kernels {
 
   static Q to_native(const quat<T>& q) { return Q(q.w, q.x, q.y, q.z); }
   static V to_native(const vec<T>& v) { return V(v.x, v.y, v.z); }
+  static M to_native(const mat<T>& m) {
+    M r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[j][i] = m.m[i][j];
+    return r;
+  }
   static quat<T> common(const Q& q) { return {q.w, q.x, q.y, q.z}; }
   static vec<T> common(const V& v) { return {v.x, v.y, v.z}; }
   static mat<T> common(const M& m) {
@@ -63,6 +72,36 @@ template<class T> struct kernels {
     for (std::size_t i = 0; i < n; ++i) {
       axis[i] = glm::axis(q[i]);
       angle[i] = glm::angle(q[i]);
+    }
+  }
+  static void from_matrix(const M* m, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = glm::quat_cast(m[i]);
+  }
+  // GLM's Euler angles are intrinsic ZYX too, stored the other way round: glm::eulerAngles(q) is
+  // (pitch(q), yaw(q), roll(q)) in GLM's names, the angles about x, y and z, with
+  // q = qz(e.z) qy(e.y) qx(e.x); our (yaw, pitch, roll) is (e.z, e.y, e.x). The same for quat(e).
+  static void to_euler(const Q* q, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const V e = glm::eulerAngles(q[i]);
+      r[i] = V(e.z, e.y, e.x);
+    }
+  }
+  static void from_euler(const V* angles, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = Q(V(angles[i].z, angles[i].y, angles[i].x));
+  }
+  // glm::rotation takes unit vectors (it does not normalize): a user with any vectors normalizes
+  // them first, as Eigen's FromTwoVectors and hamilton do inside
+  static void from_two_vectors(const V* from, const V* to, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = glm::rotation(glm::normalize(from[i]), glm::normalize(to[i]));
+  }
+  // No exponential map of a rotation vector in GLM (glm::exp(quat(0, omega dt / 2)) returns a
+  // default-constructed, uninitialized quaternion below an angle of epsilon): q angleAxis(|omega| dt,
+  // omega / |omega|), q itself for omega = 0
+  static void integrate(const Q* q, const V* omega, T dt, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const V rv = omega[i] * dt;
+      const T theta = glm::length(rv);
+      r[i] = theta > T(0) ? q[i] * glm::angleAxis(theta, rv / theta) : q[i];
     }
   }
 };

@@ -21,6 +21,16 @@ template<class T> hamilton::quaternion<T> unit_axis_angle(const hamilton::vec3<T
   return from_unit_axis_angle(axis, angle);
 }
 
+// hamilton::mean of a contiguous range (found by argument-dependent lookup, as above)
+template<class T>
+concept has_mean = requires(std::span<const hamilton::quaternion<T>, mean_count> r) {
+  { mean(r) } -> std::same_as<hamilton::quaternion<T>>;
+};
+template<class T> hamilton::quaternion<T> mean_of(std::span<const hamilton::quaternion<T>, mean_count> r) { return mean(r); }
+
+// The Euler sequence of the Euler rows: intrinsic ZYX, (yaw, pitch, roll)
+inline constexpr hamilton::euler_sequence yaw_pitch_roll = "ZYX";
+
 template<class T> struct kernels {
   using Q = hamilton::quaternion<T>;
   using V = hamilton::vec3<T>;
@@ -28,6 +38,12 @@ template<class T> struct kernels {
 
   static Q to_native(const quat<T>& q) { return {q.w, q.x, q.y, q.z}; }
   static V to_native(const vec<T>& v) { return {v.x, v.y, v.z}; }
+  static M to_native(const mat<T>& m) {
+    M r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(std::size_t(i), std::size_t(j)) = m.m[i][j];
+    return r;
+  }
   static quat<T> common(const Q& q) { return {q.w, q.x, q.y, q.z}; }
   static vec<T> common(const V& v) { return {v.x, v.y, v.z}; }
   static mat<T> common(const M& m) {
@@ -84,6 +100,26 @@ template<class T> struct kernels {
       axis[i] = a.axis;
       angle[i] = a.angle;
     }
+  }
+  static void from_matrix(const M* m, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::from_matrix(m[i]);
+  }
+  static void to_euler(const Q* q, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::to_euler(yaw_pitch_roll, q[i]).angles;
+  }
+  static void from_euler(const V* angles, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::from_euler(yaw_pitch_roll, angles[i]);
+  }
+  static void from_two_vectors(const V* from, const V* to, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::from_two_vectors(from[i], to[i]);
+  }
+  static void integrate(const Q* q, const V* omega, T dt, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) r[i] = hamilton::integrate(q[i], omega[i], dt);
+  }
+  static void mean16(const Q* c, Q* r, std::size_t n)
+    requires has_mean<T>
+  {
+    for (std::size_t i = 0; i < n; ++i) r[i] = mean_of(std::span<const Q, mean_count>(c + mean_count * i, mean_count));
   }
 };
 

@@ -1,7 +1,8 @@
 // bench/peers/main.cpp: hamilton against Eigen 3.4, GLM 0.9.9.8, Boost.Math's quaternion and a
 // hand-written struct (naive.cpp), side by side in one run, float and double. Every library
 // gets the same inputs (1024 random unit and non-unit quaternions, vectors, unit axes, angles,
-// t, from a fixed seed; --elements=N for N), converted to its own types before timing; its
+// t, rotation matrices, Euler angles and groups of 16 rotations to average, from a fixed seed;
+// --elements=N for N), converted to its own types before timing; its
 // kernels are its own operations in plain loops, in a translation unit of its own (see
 // suite.hpp). The timed unit is one loop over the elements; the repetitions of all benchmarks run in random
 // interleaved order. Before timing, a check that every library computes the same results
@@ -59,6 +60,12 @@ const char* label(op o) {
     case op::from_axis_angle: return "from_axis_angle";
     case op::from_unit_axis_angle: return "from_axis_angle (unit axis)";
     case op::to_axis_angle: return "to_axis_angle";
+    case op::from_matrix: return "from_matrix";
+    case op::to_euler: return "to_euler (ZYX)";
+    case op::from_euler: return "from_euler (ZYX)";
+    case op::from_two_vectors: return "from_two_vectors";
+    case op::integrate: return "integrate";
+    case op::mean16: return "mean of 16";
   }
   return "?";
 }
@@ -78,6 +85,12 @@ const char* short_name(op o) {
     case op::from_axis_angle: return "from_axis_angle";
     case op::from_unit_axis_angle: return "from_unit_axis_angle";
     case op::to_axis_angle: return "to_axis_angle";
+    case op::from_matrix: return "from_matrix";
+    case op::to_euler: return "to_euler";
+    case op::from_euler: return "from_euler";
+    case op::from_two_vectors: return "from_two_vectors";
+    case op::integrate: return "integrate";
+    case op::mean16: return "mean16";
   }
   return "?";
 }
@@ -85,7 +98,8 @@ int width(op o) {
   switch (o) {
     case op::rotate:
     case op::rotate_many:
-    case op::rotate_batch: return 3;
+    case op::rotate_batch:
+    case op::to_euler: return 3;
     case op::to_matrix: return 9;
     default: return 4;
   }
@@ -131,6 +145,34 @@ template<class T> inputs<T> make_inputs(unsigned seed) {
     in.t.push_back(T(uniform(g)));
   }
   for (std::size_t i = 0; i < n + product8_extra; ++i) in.q.push_back(unit_quat());
+
+  // The inputs of the rows of issue 8, drawn after the others (which stay as they were)
+  for (std::size_t i = 0; i < n; ++i) {
+    // The matrix of p_i, the homogeneous form over |p_i|^2 in long double: orthogonal to T's rounding
+    const L w = in.p[i].w, x = in.p[i].x, y = in.p[i].y, z = in.p[i].z, s = w * w + x * x + y * y + z * z;
+    in.m.push_back({{{T((w * w + x * x - y * y - z * z) / s), T(2 * (x * y - w * z) / s), T(2 * (x * z + w * y) / s)},
+                     {T(2 * (x * y + w * z) / s), T((w * w - x * x + y * y - z * z) / s), T(2 * (y * z - w * x) / s)},
+                     {T(2 * (x * z - w * y) / s), T(2 * (y * z + w * x) / s), T((w * w - x * x - y * y + z * z) / s)}}});
+    in.euler.push_back({T(std::numbers::pi * (2 * uniform(g) - 1)), T(std::numbers::pi / 2 * (2 * uniform(g) - 1)),
+                        T(std::numbers::pi * (2 * uniform(g) - 1))});
+    in.v2.push_back({T(normal(g)), T(normal(g)), T(normal(g))});
+  }
+  // mean of 16: n groups, each a center c times exp(r/2) for rotation vectors r of normal components
+  // 0.2 rad (an angle of about 0.3), with random signs; in long double, rounded once
+  for (std::size_t i = 0; i < n; ++i) {
+    L c[4] = {L(normal(g)), L(normal(g)), L(normal(g)), L(normal(g))};
+    const L cs = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    for (L& e : c) e /= cs;
+    for (std::size_t k = 0; k < mean_count; ++k) {
+      const L rx = 0.2L * L(normal(g)), ry = 0.2L * L(normal(g)), rz = 0.2L * L(normal(g));
+      const L theta = std::sqrt(rx * rx + ry * ry + rz * rz), f = std::sin(theta / 2) / theta;
+      const L e[4] = {std::cos(theta / 2), rx * f, ry * f, rz * f};
+      L q[4] = {c[0] * e[0] - c[1] * e[1] - c[2] * e[2] - c[3] * e[3], c[0] * e[1] + c[1] * e[0] + c[2] * e[3] - c[3] * e[2],
+                c[0] * e[2] - c[1] * e[3] + c[2] * e[0] + c[3] * e[1], c[0] * e[3] + c[1] * e[2] - c[2] * e[1] + c[3] * e[0]};
+      const L qs = (uniform(g) < 0.5 ? -1 : 1) / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      in.cluster.push_back({T(q[0] * qs), T(q[1] * qs), T(q[2] * qs), T(q[3] * qs)});
+    }
+  }
   return in;
 }
 // The same inputs in long double (exactly), for the reference
@@ -138,7 +180,12 @@ template<class T> inputs<long double> widened(const inputs<T>& in) {
   auto widen = [](const auto& from, auto& to) {
     for (const auto& x : from) {
       if constexpr (requires { x.w; }) to.push_back({x.w, x.x, x.y, x.z});
-      else if constexpr (requires { x.x; }) to.push_back({x.x, x.y, x.z});
+      else if constexpr (requires { x.m; }) {
+        mat<long double> m;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) m.m[i][j] = x.m[i][j];
+        to.push_back(m);
+      } else if constexpr (requires { x.x; }) to.push_back({x.x, x.y, x.z});
       else to.push_back(x);
     }
   };
@@ -151,6 +198,11 @@ template<class T> inputs<long double> widened(const inputs<T>& in) {
   widen(in.axis, r.axis);
   widen(in.angle, r.angle);
   widen(in.t, r.t);
+  widen(in.m, r.m);
+  widen(in.euler, r.euler);
+  widen(in.v2, r.v2);
+  widen(in.cluster, r.cluster);
+  r.dt = in.dt;
   return r;
 }
 
@@ -181,16 +233,57 @@ template<class T> struct suites {
 // to_axis_angle, whose axis v / sqrt(1 - w²) errs by about eps / |v|² for a q unit to rounding
 // (45 eps in float for |v| = 0.08, the smallest of these inputs). A wrong formula or
 // convention is off by far more than the tolerance.
+// The rows of issue 8 (from_matrix, to_euler, from_euler, from_two_vectors, integrate, mean of
+// 16) compare rotations up to sign: a quaternion output is negated where its dot product with the
+// reference's is negative (q and -q are the same rotation; the libraries choose the sign
+// differently, e.g. w >= 0 or not). to_euler compares the rotations of the angles, each rebuilt in
+// long double as qz(yaw) qy(pitch) qx(roll): Eigen's angles are another triple of the same
+// rotation (its first angle in [0, pi]). The same tolerance, but for from_two_vectors (below).
+// Measured (g++ 12 and clang 16 -O2, 1024 elements; 65536 in brackets): below 6 eps (7), but for
+// GLM's and naive's to_euler, whose pitch asin(2 (w y - x z)) is ill-conditioned near +-pi/2
+// (17 eps; 40), and from_two_vectors, whose axis is ill-conditioned for nearly opposite vectors
+// (about eps / sin theta for rounded inputs): hamilton 6 eps (20), naive's half-way quaternion 47
+// (87), Eigen's and GLM's eps / (1 + cos theta) (below).
 constexpr double tolerance = 256;  // eps of T
 
-template<class T> double element_error(op o, const long double* out, const long double* ref) {
-  const int w = width(o);
-  long double x[9];
+// from_two_vectors for nearly opposite directions: 1 + cos(theta) = 1 + u.v (u, v normalized) is
+// rounded to about eps absolute, and Eigen's and GLM's s = sqrt(2 (1 + cos theta)) (Melax's
+// formula: vector part (u x v) / s) carries that as about eps / (1 + cos theta) relative, into
+// the whole vector part (measured, g++ 12 -O2, 1024 and 65536 elements, float and double: at most
+// 1.01 eps / (1 + cos theta); the naive half-way quaternion's w much less). An element of it is
+// checked against tolerance + opposite_slack / (1 + cos theta) eps, theta its inputs' angle.
+constexpr double opposite_slack = 8;
+
+bool rotation_up_to_sign(op o) {
+  return o == op::from_matrix || o == op::to_euler || o == op::from_euler || o == op::from_two_vectors || o == op::integrate ||
+         o == op::mean16;
+}
+// The quaternion of intrinsic ZYX angles (yaw, pitch, roll) a, into q, in long double
+void rotation_of_euler(const long double* a, long double* q) {
+  const long double cy = std::cos(a[0] / 2), sy = std::sin(a[0] / 2), cp = std::cos(a[1] / 2), sp = std::sin(a[1] / 2),
+                    cr = std::cos(a[2] / 2), sr = std::sin(a[2] / 2);
+  q[0] = cr * cp * cy + sr * sp * sy;
+  q[1] = sr * cp * cy - cr * sp * sy;
+  q[2] = cr * sp * cy + sr * cp * sy;
+  q[3] = cr * cp * sy - sr * sp * cy;
+}
+
+template<class T> double element_error(op o, const long double* out, const long double* reference) {
+  int w = width(o);
+  long double x[9], ref[9];
   std::copy(out, out + w, x);
+  std::copy(reference, reference + w, ref);
+  if (o == op::to_euler) {
+    rotation_of_euler(out, x);
+    rotation_of_euler(reference, ref);
+    w = 4;
+  }
   if (o == op::to_axis_angle && x[0] * ref[0] + x[1] * ref[1] + x[2] * ref[2] < 0) {
     x[0] = -x[0], x[1] = -x[1], x[2] = -x[2];
     x[3] = 2 * std::numbers::pi_v<long double> - x[3];
   }
+  if (rotation_up_to_sign(o) && x[0] * ref[0] + x[1] * ref[1] + x[2] * ref[2] + x[3] * ref[3] < 0)
+    for (int k = 0; k < 4; ++k) x[k] = -x[k];
   long double diff = 0, scale = 0;
   for (int k = 0; k < w; ++k) {
     const long double d = std::fabs(x[k] - ref[k]);
@@ -207,7 +300,26 @@ struct check_row {
   double error[lib_count];  // the largest over the elements; negative: the library lacks o
   std::size_t worst[lib_count];
   std::size_t known_defect = 0;  // elements where GLM's known defect showed (see below)
+  // Elements over their tolerance (tolerance but for from_two_vectors), and the one furthest over it
+  std::size_t over[lib_count] = {};
+  double worst_excess[lib_count] = {};  // error minus tolerance, eps
+  double worst_over_error[lib_count] = {};
+  std::size_t worst_over[lib_count] = {};
+  double smallest_one_plus_cosine = 2;  // from_two_vectors: the most nearly opposite inputs
+  double largest_allowance = tolerance;
 };
+
+// 1 + cos(angle between a and b), in long double
+template<class T> long double one_plus_cosine(const vec<T>& a, const vec<T>& b) {
+  using L = long double;
+  const L aa = L(a.x) * a.x + L(a.y) * a.y + L(a.z) * a.z, bb = L(b.x) * b.x + L(b.y) * b.y + L(b.z) * b.z;
+  return 1 + (L(a.x) * b.x + L(a.y) * b.y + L(a.z) * b.z) / std::sqrt(aa * bb);
+}
+// The tolerance of element i of o, in eps
+template<class T> double element_tolerance(const suites<T>& s, op o, std::size_t i) {
+  if (o != op::from_two_vectors) return tolerance;
+  return double(tolerance + opposite_slack / one_plus_cosine(s.in.v[i], s.in.v2[i]));
+}
 
 // A known defect of GLM 0.9.9.8, fixed after it (g-truc/glm pull request 1038): glm::angle(q)
 // for w < -cos(1/2) is 2 asin|v|, where 2 atan2(|v|, w) = 2 pi - 2 asin|v| is right (it drops
@@ -225,9 +337,18 @@ template<class T> check_row check(suites<T>& s, op o) {
   const std::vector<long double> ref = s.reference->result(ref_op);
   const std::size_t w = std::size_t(width(o));
   check_row row{o, type_name<T>(), {}, {}};
+  if (o == op::from_two_vectors)
+    for (std::size_t i = 0; i < n; ++i) {
+      row.smallest_one_plus_cosine = std::min(row.smallest_one_plus_cosine, double(one_plus_cosine(s.in.v[i], s.in.v2[i])));
+      row.largest_allowance = std::max(row.largest_allowance, element_tolerance(s, o, i));
+    }
   for (int l = 0; l < lib_count; ++l) {
     row.error[l] = -1;
     row.worst[l] = 0;
+    row.over[l] = 0;
+    row.worst_excess[l] = 0;
+    row.worst_over_error[l] = 0;
+    row.worst_over[l] = 0;
     if (!s.of[l]->has(o)) continue;
     s.of[l]->run(o);
     const std::vector<long double> out = s.of[l]->result(o);
@@ -246,6 +367,15 @@ template<class T> check_row check(suites<T>& s, op o) {
       if (!(e <= row.error[l])) {  // NaN included
         row.error[l] = e;
         row.worst[l] = i;
+      }
+      const double excess = e - element_tolerance(s, o, i);
+      if (!(excess <= 0)) {
+        if (!(excess <= row.worst_excess[l])) {
+          row.worst_excess[l] = excess;
+          row.worst_over_error[l] = e;
+          row.worst_over[l] = i;
+        }
+        ++row.over[l];
       }
     }
   }
@@ -272,10 +402,11 @@ bool check_all(suites<double>& d, suites<float>& f) {
     for (int l = 0; l < lib_count; ++l) {
       if (r.error[l] < 0) std::printf(" %9s", "-");
       else std::printf(" %9.1f", r.error[l]);
-      if (r.error[l] > tolerance) {
+      if (r.over[l]) {
         ok = false;
-        failures += std::string("  ") + lib_names[l] + " " + label(r.o) + " " + r.type + ": " +
-                    std::to_string(r.error[l]) + " eps at element " + std::to_string(r.worst[l]) + "\n";
+        failures += std::string("  ") + lib_names[l] + " " + label(r.o) + " " + r.type + ": " + std::to_string(r.over[l]) +
+                    " element(s) over the tolerance, the furthest " + std::to_string(r.worst_over_error[l]) +
+                    " eps at element " + std::to_string(r.worst_over[l]) + "\n";
       }
     }
     std::printf("\n");
@@ -283,16 +414,22 @@ bool check_all(suites<double>& d, suites<float>& f) {
       std::printf("  GLM: %zu of %zu elements (those with w < -cos(1/2)) have glm::angle's known defect (GLM 0.9.9.8,\n"
                   "  fixed by g-truc/glm#1038): 2 asin|v| for 2 pi - 2 asin|v|, the inverse rotation; checked against that\n",
                   r.known_defect, n);
+    if (r.o == op::from_two_vectors)
+      std::printf("  nearly opposite inputs (1 + cos theta down to %.2g): Eigen's and GLM's sqrt(2 (1 + cos theta)) errs by\n"
+                  "  about eps / (1 + cos theta); an element is checked against %.0f + %.0f / (1 + cos theta) eps (up to %.0f here)\n",
+                  r.smallest_one_plus_cosine, tolerance, opposite_slack, r.largest_allowance);
   }
   if (!ok) {
-    std::printf("\nDISAGREEMENT (above %.0f eps):\n%s", tolerance, failures.c_str());
+    std::printf("\nDISAGREEMENT (above %.0f eps; from_two_vectors: %.0f + %.0f / (1 + cos theta)):\n%s", tolerance, tolerance,
+                opposite_slack, failures.c_str());
     return false;
   }
   std::string defects;
   for (const check_row& r : rows)
     if (r.known_defect)
       defects += (defects.empty() ? "" : ", ") + std::to_string(r.known_defect) + " of " + std::to_string(n) + " " + r.type;
-  std::printf("all agree within %.0f eps%s%s%s\n", tolerance,
+  std::printf("all agree within %.0f eps (from_two_vectors: %.0f + %.0f / (1 + cos theta))%s%s%s\n", tolerance, tolerance,
+              opposite_slack,
               defects.empty() ? "" : " (GLM's to_axis_angle with glm::angle's known defect on ", defects.c_str(),
               defects.empty() ? "" : ")");
   return true;
@@ -393,7 +530,30 @@ void print_table(const collecting_reporter& reporter, const std::string& table_o
       "  naive's in [0, 2 pi]; GLM's axis is v / sqrt(1 - w^2). GLM 0.9.9.8's glm::angle is wrong for\n"
       "  w < -cos(1/2) (2 asin|v|, the inverse rotation; fixed after 0.9.9.8): timed as it is.\n"
       "- GLM in its default configuration (no GLM_FORCE_INTRINSICS: scalar code); Eigen vectorizes\n"
-      "  with what the flags enable (SSE2 by default, AVX with -march=native).\n");
+      "  with what the flags enable (SSE2 by default, AVX with -march=native).\n"
+      "The rows of issue 8:\n"
+      "- from_matrix: Eigen Quaternion(Matrix3), GLM quat_cast, naive Shepperd's four cases, on matrices\n"
+      "  orthogonal to rounding; hamilton's Shepperd also measures m^T m - I first, which would start the\n"
+      "  iteration to the nearest rotation of a drifted matrix (no step for these inputs; its precondition\n"
+      "  check, det and the rows of m^T m - I, is off here: NDEBUG, IGNORE).\n"
+      "- to_euler, from_euler: intrinsic ZYX (yaw, pitch, roll). Eigen: toRotationMatrix().eulerAngles(2, 1, 0) (its\n"
+      "  first angle in [0, pi]: another triple of the same rotation, so checked as rotations) and\n"
+      "  AngleAxis(yaw, Z) * AngleAxis(pitch, Y) * AngleAxis(roll, X). GLM: glm::eulerAngles(q) and quat(vec3) are\n"
+      "  the same sequence with the angles stored about x, y, z (roll, pitch, yaw): reordered in the kernel.\n"
+      "  naive: atan2, asin, atan2 of the matrix entries; qz qy qx multiplied out. hamilton's sequence is a\n"
+      "  run-time argument (any of 24; \"ZYX\" here), its angles atan2s of well-conditioned terms (no asin).\n"
+      "- from_two_vectors, any lengths: Eigen FromTwoVectors (normalizes; an SVD for nearly opposite vectors),\n"
+      "  GLM rotation(normalize(u), normalize(v)) (glm::rotation takes unit vectors), both Melax's\n"
+      "  (s / 2, (u x v) / s) with s = sqrt(2 (1 + u.v)), which errs by eps / (1 + cos theta) for nearly\n"
+      "  opposite vectors; naive normalize(1 + u.v, u x v). hamilton: cos and sin of the half angle from\n"
+      "  |u + v| and |u - v| (accurate at every angle), the axis made perpendicular to u twice.\n"
+      "- integrate: one body-rate step q exp(omega dt / 2), dt = 0.01 s, omega = the vectors above (rad/s).\n"
+      "  Neither Eigen nor GLM has it: q * Quaternion(AngleAxis(|omega| dt, omega / |omega|)) and\n"
+      "  q * angleAxis(...), q for omega = 0; naive the same formula with cos and sin.\n"
+      "- mean of 16: ns per mean of 16 unit quaternions (random signs, scattered about 0.3 rad about a center),\n"
+      "  the top eigenvector of M = sum q q^T (the chordal L2 mean, Markley et al. 2007). Eigen: M from\n"
+      "  outer products and SelfAdjointEigenSolver<Matrix4> (tridiagonal QR); hamilton (mean) and naive:\n"
+      "  cyclic Jacobi. GLM has no mean and no eigensolver.\n");
 }
 
 }  // namespace

@@ -39,6 +39,48 @@ template<class T> inline vector<T> rotated(const quaternion<T>& q, const vector<
   return {v.x + q.w * t.x + d.x, v.y + q.w * t.y + d.y, v.z + q.w * t.z + d.z};
 }
 
+// The eigenvector of the largest eigenvalue of the symmetric 4x4 a, by cyclic Jacobi rotations
+// (each zeroes one off-diagonal pair) until the off-diagonal part is below eps of the diagonal's
+template<class T> inline quaternion<T> top_eigenvector(T a[4][4]) {
+  T v[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  for (int sweep = 0; sweep < 32; ++sweep) {
+    T off = 0, diagonal = 0;
+    for (int p = 0; p < 4; ++p) {
+      diagonal += a[p][p] * a[p][p];
+      for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+    }
+    if (off <= eps * eps * diagonal) break;
+    for (int p = 0; p < 4; ++p)
+      for (int q = p + 1; q < 4; ++q) {
+        if (a[p][q] == 0) continue;
+        // the rotation J (J_pp = J_qq = c, J_pq = s, J_qp = -s) with (J^T a J)_pq = 0
+        const T theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const T t = (theta < 0 ? T(-1) : T(1)) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
+        const T c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 4; ++k) {
+          const T kp = a[k][p], kq = a[k][q];
+          a[k][p] = c * kp - s * kq;
+          a[k][q] = s * kp + c * kq;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const T pk = a[p][k], qk = a[q][k];
+          a[p][k] = c * pk - s * qk;
+          a[q][k] = s * pk + c * qk;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const T kp = v[k][p], kq = v[k][q];
+          v[k][p] = c * kp - s * kq;
+          v[k][q] = s * kp + c * kq;
+        }
+      }
+  }
+  int top = 0;
+  for (int k = 1; k < 4; ++k)
+    if (a[k][k] > a[top][top]) top = k;
+  return normalized(quaternion<T>{v[0][top], v[1][top], v[2][top], v[3][top]});
+}
+
 template<class T> struct kernels {
   using Q = quaternion<T>;
   using V = vector<T>;
@@ -46,6 +88,12 @@ template<class T> struct kernels {
 
   static Q to_native(const quat<T>& q) { return {q.w, q.x, q.y, q.z}; }
   static V to_native(const vec<T>& v) { return {v.x, v.y, v.z}; }
+  static M to_native(const mat<T>& m) {
+    M r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
+    return r;
+  }
   static quat<T> common(const Q& q) { return {q.w, q.x, q.y, q.z}; }
   static vec<T> common(const V& v) { return {v.x, v.y, v.z}; }
   static mat<T> common(const M& m) {
@@ -128,6 +176,80 @@ template<class T> struct kernels {
       const T s = std::sqrt(q[i].x * q[i].x + q[i].y * q[i].y + q[i].z * q[i].z);
       angle[i] = 2 * std::atan2(s, q[i].w);
       axis[i] = s > 0 ? V{q[i].x / s, q[i].y / s, q[i].z / s} : V{1, 0, 0};
+    }
+  }
+  // Shepperd's method: from the largest of 4w^2 = 1 + tr, 4x^2 = 1 + m00 - m11 - m22, 4y^2, 4z^2
+  static void from_matrix(const M* m, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T(&a)[3][3] = m[i].m;
+      const T tr = a[0][0] + a[1][1] + a[2][2];
+      if (tr >= a[0][0] && tr >= a[1][1] && tr >= a[2][2]) {
+        const T w = std::sqrt(1 + tr) / 2, f = 1 / (4 * w);
+        r[i] = {w, (a[2][1] - a[1][2]) * f, (a[0][2] - a[2][0]) * f, (a[1][0] - a[0][1]) * f};
+      } else if (a[0][0] >= a[1][1] && a[0][0] >= a[2][2]) {
+        const T x = std::sqrt(1 + a[0][0] - a[1][1] - a[2][2]) / 2, f = 1 / (4 * x);
+        r[i] = {(a[2][1] - a[1][2]) * f, x, (a[0][1] + a[1][0]) * f, (a[0][2] + a[2][0]) * f};
+      } else if (a[1][1] >= a[2][2]) {
+        const T y = std::sqrt(1 - a[0][0] + a[1][1] - a[2][2]) / 2, f = 1 / (4 * y);
+        r[i] = {(a[0][2] - a[2][0]) * f, (a[0][1] + a[1][0]) * f, y, (a[1][2] + a[2][1]) * f};
+      } else {
+        const T z = std::sqrt(1 - a[0][0] - a[1][1] + a[2][2]) / 2, f = 1 / (4 * z);
+        r[i] = {(a[1][0] - a[0][1]) * f, (a[0][2] + a[2][0]) * f, (a[1][2] + a[2][1]) * f, z};
+      }
+    }
+  }
+  // yaw = atan2(2(wz + xy), w^2 + x^2 - y^2 - z^2), pitch = asin(2(wy - xz) / |q|^2), roll = atan2(2(wx
+  // + yz), w^2 - x^2 - y^2 + z^2): the entries of the matrix of q (/ |q|^2: scale-free)
+  static void to_euler(const Q* q, V* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T w = q[i].w, x = q[i].x, y = q[i].y, z = q[i].z;
+      const T s = 2 * (w * y - x * z) / dot(q[i], q[i]);
+      r[i] = {std::atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z), std::asin(s > 1 ? T(1) : s < -1 ? T(-1) : s),
+              std::atan2(2 * (w * x + y * z), w * w - x * x - y * y + z * z)};
+    }
+  }
+  // qz(yaw) qy(pitch) qx(roll), multiplied out
+  static void from_euler(const V* angles, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T cy = std::cos(angles[i].x / 2), sy = std::sin(angles[i].x / 2), cp = std::cos(angles[i].y / 2),
+              sp = std::sin(angles[i].y / 2), cr = std::cos(angles[i].z / 2), sr = std::sin(angles[i].z / 2);
+      r[i] = {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy};
+    }
+  }
+  // normalize(1 + a . b, a x b) for the unit a and b: the half-way quaternion
+  static void from_two_vectors(const V* from, const V* to, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T la = std::sqrt(from[i].x * from[i].x + from[i].y * from[i].y + from[i].z * from[i].z),
+              lb = std::sqrt(to[i].x * to[i].x + to[i].y * to[i].y + to[i].z * to[i].z);
+      const V a{from[i].x / la, from[i].y / la, from[i].z / la}, b{to[i].x / lb, to[i].y / lb, to[i].z / lb};
+      const V c = cross(a, b);
+      r[i] = normalized(Q{1 + a.x * b.x + a.y * b.y + a.z * b.z, c.x, c.y, c.z});
+    }
+  }
+  // q (cos(theta/2), r sin(theta/2) / theta), r = omega dt, theta = |r|
+  static void integrate(const Q* q, const V* omega, T dt, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const V v{omega[i].x * dt, omega[i].y * dt, omega[i].z * dt};
+      const T theta = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+      if (theta > 0) {
+        const T f = std::sin(theta / 2) / theta;
+        r[i] = q[i] * Q{std::cos(theta / 2), v.x * f, v.y * f, v.z * f};
+      } else {
+        r[i] = q[i];
+      }
+    }
+  }
+  // The top eigenvector of M = sum of c c^T (Jacobi, above)
+  static void mean16(const Q* c, Q* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      T a[4][4] = {};
+      for (std::size_t k = 0; k < mean_count; ++k) {
+        const Q& e = c[mean_count * i + k];
+        const T x[4] = {e.w, e.x, e.y, e.z};
+        for (int p = 0; p < 4; ++p)
+          for (int s = 0; s < 4; ++s) a[p][s] += x[p] * x[s];
+      }
+      r[i] = top_eigenvector(a);
     }
   }
 };

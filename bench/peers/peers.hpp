@@ -19,6 +19,8 @@ namespace peers {
 inline std::size_t n = 1024;
 // product of 8 reads q[i], ..., q[i + 7]: its input array is longer by this.
 inline constexpr std::size_t product8_extra = 7;
+// mean of 16 averages 16 rotations an element: its input array is this many times longer.
+inline constexpr std::size_t mean_count = 16;
 
 // The operations, in the table's order.
 enum class op {
@@ -36,17 +38,25 @@ enum class op {
   from_axis_angle,       // the rotation by angle_i about the unit axis_i
   from_unit_axis_angle,  // the same, hamilton's form that takes the axis as unit
   to_axis_angle,         // the axis and angle of q_i
+  from_matrix,           // the unit quaternion of the rotation matrix m_i (orthogonal to T's rounding)
+  to_euler,              // the intrinsic ZYX angles (yaw, pitch, roll) of q_i
+  from_euler,            // the rotation of the intrinsic ZYX angles euler_i = (yaw, pitch, roll)
+  from_two_vectors,      // the shortest arc from the direction of v_i to that of v2_i
+  integrate,             // q_i exp(omega_i dt / 2): one step of the body rate omega_i = v_i over dt
+  mean16,                // the chordal mean of the 16 rotations cluster[16 i], ..., cluster[16 i + 15]
 };
-inline constexpr op all_ops[] = {op::product,   op::product8,    op::rotate,          op::rotate_many,
+inline constexpr op all_ops[] = {op::product,       op::product8,         op::rotate,          op::rotate_many,
                                  op::rotate_batch,
-                                 op::to_matrix, op::normalize,   op::inverse,         op::divide,
-                                 op::slerp,     op::nlerp,       op::from_axis_angle, op::from_unit_axis_angle,
-                                 op::to_axis_angle};
+                                 op::to_matrix,     op::normalize,        op::inverse,         op::divide,
+                                 op::slerp,         op::nlerp,            op::from_axis_angle, op::from_unit_axis_angle,
+                                 op::to_axis_angle, op::from_matrix,      op::to_euler,        op::from_euler,
+                                 op::from_two_vectors, op::integrate,     op::mean16};
 // The row label ("rotate 1024 vectors") and a short name for benchmark names ("rotate_many").
 const char* label(op o);
 const char* short_name(op o);
 // Numbers per element of an op's output in the common form: a quaternion (w, x, y, z) 4, a
-// vector 3, a matrix 9 (row-major), an axis and angle 4 (x, y, z, angle).
+// vector 3, a matrix 9 (row-major), an axis and angle 4 (x, y, z, angle), Euler angles 3 (yaw,
+// pitch, roll).
 int width(op o);
 
 // The common form: plain structs, the quaternion scalar first
@@ -62,6 +72,13 @@ template<class T> struct inputs {
   std::vector<vec<T>> axis;      // unit axes
   std::vector<T> angle;          // angles in [-pi, pi]
   std::vector<T> t;              // interpolation parameters in [0, 1]
+  // The inputs of the rows added with issue 8 (drawn after the others, which they leave as they were)
+  std::vector<mat<T>> m;         // the rotation matrices of p (made in long double, rounded once)
+  std::vector<vec<T>> euler;     // (yaw, pitch, roll): yaw and roll in [-pi, pi], pitch in [-pi/2, pi/2]
+  std::vector<vec<T>> v2;        // vectors (normal components): from_two_vectors goes from v_i to v2_i
+  std::vector<quat<T>> cluster;  // mean_count n unit quaternions: n groups, each scattered about a
+                                 // center by rotations of about 0.3 rad, with random signs
+  T dt = T(0.01);                // integrate's time step (s); the rates are v (rad/s)
 };
 
 // One library's kernels over its native arrays. run(o) is the timed unit: one loop over the n

@@ -15,8 +15,14 @@
 //   slerp(const Q* p, const Q* q, const T* t, Q* r, n), nlerp(the same)
 //   from_axis_angle(const V* axis, const T* angle, Q* r, n), from_unit_axis_angle(the same)
 //   to_axis_angle(const Q* q, V* axis, T* angle, n)
+//   from_matrix(const M* m, Q* r, n)
+//   to_euler(const Q* q, V* r, n)                      r_i = (yaw, pitch, roll), intrinsic ZYX
+//   from_euler(const V* angles, Q* r, n)               angles_i = (yaw, pitch, roll), intrinsic ZYX
+//   from_two_vectors(const V* from, const V* to, Q* r, n)
+//   integrate(const Q* q, const V* omega, T dt, Q* r, n)
+//   mean16(const Q* c, Q* r, n)                        r_i = the mean of c[16 i], ..., c[16 i + 15]
 // A library without an operation leaves its kernel out (Boost has no rotation); has() sees
-// which are there.
+// which are there. K also has `to_native` from the common mat<T> (Boost's M is mat<T> itself).
 #pragma once
 
 #include <memory>
@@ -34,8 +40,9 @@ template<class T, class K> class native_suite final : public suite<T> {
  public:
   explicit native_suite(const inputs<T>& in)
       : p_(native(in.p)), q_(native(in.q)), a_(native(in.a)), b_(native(in.b)), v_(native(in.v)),
-        axis_(native(in.axis)), angle_(in.angle), t_(in.t), one_(K::to_native(in.p[0])), rq_(n), rv_(n), rm_(n),
-        raxis_(n), rangle_(n) {}
+        axis_(native(in.axis)), angle_(in.angle), t_(in.t), m_(native(in.m)), euler_(native(in.euler)),
+        v2_(native(in.v2)), cluster_(native(in.cluster)), dt_(in.dt), one_(K::to_native(in.p[0])), rq_(n), rv_(n),
+        rm_(n), raxis_(n), rangle_(n) {}
 
   // apply(o, false) only asks (the kernels take non-const arrays, hence the cast)
   bool has(op o) const override { return const_cast<native_suite*>(this)->apply(o, false); }
@@ -48,7 +55,8 @@ template<class T, class K> class native_suite final : public suite<T> {
       switch (o) {
         case op::rotate:
         case op::rotate_many:
-        case op::rotate_batch: put(out, K::common(rv_[i])); break;
+        case op::rotate_batch:
+        case op::to_euler: put(out, K::common(rv_[i])); break;
         case op::to_matrix: put(out, K::common(rm_[i])); break;
         case op::to_axis_angle:
           put(out, K::common(raxis_[i]));
@@ -98,6 +106,12 @@ template<class T, class K> class native_suite final : public suite<T> {
       PEERS_KERNEL(from_axis_angle, axis_.data(), angle_.data(), rq_.data(), n)
       PEERS_KERNEL(from_unit_axis_angle, axis_.data(), angle_.data(), rq_.data(), n)
       PEERS_KERNEL(to_axis_angle, p_.data(), raxis_.data(), rangle_.data(), n)
+      PEERS_KERNEL(from_matrix, m_.data(), rq_.data(), n)
+      PEERS_KERNEL(to_euler, p_.data(), rv_.data(), n)
+      PEERS_KERNEL(from_euler, euler_.data(), rq_.data(), n)
+      PEERS_KERNEL(from_two_vectors, v_.data(), v2_.data(), rq_.data(), n)
+      PEERS_KERNEL(integrate, p_.data(), v_.data(), dt_, rq_.data(), n)
+      PEERS_KERNEL(mean16, cluster_.data(), rq_.data(), n)
     }
     return false;
   }
@@ -107,6 +121,10 @@ template<class T, class K> class native_suite final : public suite<T> {
   std::vector<Q> p_, q_, a_, b_;
   std::vector<V> v_, axis_;
   std::vector<T> angle_, t_;
+  std::vector<M> m_;
+  std::vector<V> euler_, v2_;
+  std::vector<Q> cluster_;
+  T dt_;
   Q one_;  // rotate_many's rotation: p_0
   // The outputs
   std::vector<Q> rq_;
