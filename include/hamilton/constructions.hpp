@@ -76,18 +76,23 @@ template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_tw
 }
 
 namespace detail {
-// f̂ × û for look_at, or a zero vector where it is rounding only (|f̂ × û| <= 4 eps: parallel)
-template<class T> constexpr bool is_look_at_pair(const vec3<T>& forward, const vec3<T>& up) {
-  if (!(is_direction(forward) && is_direction(up))) return false;
-  const vec3<T> s = cross(unchecked_normalize(forward), unchecked_normalize(up));
+// f̂, û and f̂ × û for look_at; `valid` when forward and up are finite and non-zero and f̂ × û is
+// more than rounding (|f̂ × û| > 4 eps: not parallel). The checks and the rotation share them.
+template<class T> struct look_at_frame {
+  vec3<T> f, u, right;
+  bool valid;
+};
+template<class T> constexpr look_at_frame<T> make_look_at_frame(const vec3<T>& forward, const vec3<T>& up) {
+  if (!(is_direction(forward) && is_direction(up))) return {{}, {}, {}, false};
+  const vec3<T> f = unchecked_normalize(forward), u = unchecked_normalize(up), s = cross(f, u);
   constexpr T e = 4 * std::numeric_limits<T>::epsilon();
-  return squared_norm(s) > e * e;
+  return {f, u, s, squared_norm(s) > e * e};
 }
 // The camera's axes as the columns of a rotation: right = f̂ × û (made perpendicular to f̂ again),
 // true up = right × f̂, and −f̂; from_matrix takes the nearest rotation of what rounding left.
-template<class T> constexpr quaternion<T> look_at_rotation(const vec3<T>& forward, const vec3<T>& up) {
-  const vec3<T> f = unchecked_normalize(forward), u = unchecked_normalize(up);
-  vec3<T> right = unchecked_normalize(cross(f, u));
+template<class T> constexpr quaternion<T> look_at_rotation(const look_at_frame<T>& frame) {
+  const vec3<T>& f = frame.f;
+  vec3<T> right = unchecked_normalize(frame.right);
   right = unchecked_normalize(right - f * dot(right, f));
   const vec3<T> true_up = cross(right, f);
   const mat3<T> m{{{right.x, true_up.x, T(-f.x)}, {right.y, true_up.y, T(-f.y)}, {right.z, true_up.z, T(-f.z)}}};
@@ -102,15 +107,16 @@ template<class T> constexpr quaternion<T> look_at_rotation(const vec3<T>& forwar
  *  Precondition: forward and up are finite, non-zero and not parallel (|f̂ × û| > 4 eps; if a
  *  handler returns: NaN components); `try_look_at` is the checked form. */
 template<real_field_scalar T> constexpr quaternion<T> look_at(const vec3<T>& forward, const vec3<T>& up) {
-  if (!HAMILTON_CHECK(detail::is_look_at_pair(forward, up), "look_at: forward or up is zero, infinite or NaN, or they are parallel"))
-    return detail::all_nan<T>();
-  return detail::look_at_rotation(forward, up);
+  const detail::look_at_frame<T> frame = detail::make_look_at_frame(forward, up);
+  if (!HAMILTON_CHECK(frame.valid, "look_at: forward or up is zero, infinite or NaN, or they are parallel")) return detail::all_nan<T>();
+  return detail::look_at_rotation(frame);
 }
 /** look_at(forward, up), or nullopt when forward or up is zero, infinite or NaN, or they are
  *  parallel (|f̂ × û| <= 4 eps). */
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_look_at(const vec3<T>& forward, const vec3<T>& up) {
-  if (!detail::is_look_at_pair(forward, up)) return std::nullopt;
-  return detail::look_at_rotation(forward, up);
+  const detail::look_at_frame<T> frame = detail::make_look_at_frame(forward, up);
+  if (!frame.valid) return std::nullopt;
+  return detail::look_at_rotation(frame);
 }
 
 /** The parts of a rotation about an axis: q == swing * twist, twist a rotation about the axis and

@@ -14,14 +14,13 @@
 
 namespace hamilton {
 namespace detail {
-// AᵀA − I's largest entry in magnitude: 0 for an orthogonal A; NaN if an entry is NaN or
-// infinite (a NaN is kept: `!(e <= d)`), which then fails every `<=` test.
-template<class T> constexpr T orthogonality_defect(const mat3<T>& a) {
+// G − I's largest entry in magnitude for the Gram matrix G = AᵀA: 0 for an orthogonal A; NaN if an
+// entry is NaN (a NaN is kept: `!(e <= d)`), which then fails every `<=` test.
+template<class T> constexpr T orthogonality_defect(const mat3<T>& gram) {
   T d = T(0);
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) {
-      const T e = T(a.m[0][i] * a.m[0][j] + a.m[1][i] * a.m[1][j] + a.m[2][i] * a.m[2][j]) - (i == j ? T(1) : T(0));
-      const T magnitude = absolute(e);
+      const T magnitude = absolute(T(gram.m[i][j] - (i == j ? T(1) : T(0))));
       if (!(magnitude <= d)) d = magnitude;
     }
   return d;
@@ -38,10 +37,10 @@ template<class T> constexpr bool is_near_rotation(const mat3<T>& a) {
     for (int j = 0; j < 3; ++j)
       if (!(T(-2) <= a.m[i][j] && a.m[i][j] <= T(2))) return false;
   if (!(determinant(a) > T(0))) return false;
+  const mat3<T> gram = transpose(a) * a;
   for (int i = 0; i < 3; ++i) {
     T row = T(0);
-    for (int j = 0; j < 3; ++j)
-      row = T(row + absolute(T(T(a.m[0][i] * a.m[0][j] + a.m[1][i] * a.m[1][j] + a.m[2][i] * a.m[2][j]) - (i == j ? T(1) : T(0)))));
+    for (int j = 0; j < 3; ++j) row = T(row + absolute(T(gram.m[i][j] - (i == j ? T(1) : T(0)))));
     if (!(row <= T(1) / T(2))) return false;
   }
   return true;
@@ -59,12 +58,12 @@ template<class T> constexpr mat3<T> orthogonal_polar_factor(const mat3<T>& a) {
   constexpr T root_eps = std::numeric_limits<T>::digits > 24 ? T(0x1p-26) : T(0x1p-12);
   mat3<T> x = a;
   for (int step = 0; step < 8; ++step) {
-    const T d = orthogonality_defect(x);
+    const mat3<T> gram = transpose(x) * x;
+    const T d = orthogonality_defect(gram);
     if (d <= 4 * eps) break;
     mat3<T> b{};  // (3I − XᵀX)/2
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        b.m[i][j] = ((i == j ? T(3) : T(0)) - T(x.m[0][i] * x.m[0][j] + x.m[1][i] * x.m[1][j] + x.m[2][i] * x.m[2][j])) / T(2);
+      for (int j = 0; j < 3; ++j) b.m[i][j] = ((i == j ? T(3) : T(0)) - gram.m[i][j]) / T(2);
     x = x * b;
     if (d <= root_eps) break;
   }
