@@ -378,6 +378,37 @@ template<class F> void to_euler_inverts_from_euler() {
   RC_ASSERT(middle <= 16 * eps<F> * std::fmax(L(1), std::fabs(L(a.y))));
 }
 
+// to_euler against Eigen's eulerAngles, which covers the 12 intrinsic sequences (an extrinsic
+// one is the intrinsic of the reversed axes with the angles reversed) in its own ranges (first
+// angle in [0, π], the others in [−π, π]: not SciPy's canonical ones), so the rotations are
+// compared, not the angles: Eigen's AngleAxis products of each library's angles are both ±q.
+// Each side's angles rebuild q within about 10 eps (to_euler_round_trips above; Eigen's atan2 of
+// matrix entries within 2 eps as well), plus the products' 13u: tolerance 16 eps.
+// Observed: hamilton 2.2 eps (double), 3.3 eps (float); Eigen 2.4, 2.6.
+template<class F> void to_euler_matches_eigen_euler_angles() {
+  const hamilton::euler_sequence seq = *any_sequence();
+  const quaternion<F> q = *rc::gen::arbitrary<bool>() ? from_euler(seq, *canonical_angles<F>(seq)) : *any_rotation<F>();
+  const vec3<F> h = to_euler(seq, q).angles;
+  // the intrinsic form: axes i, j, k and angles a, b, c (extrinsic "ijk" is intrinsic "KJI", angles reversed)
+  const int i = seq.axis(seq.intrinsic() ? 0 : 2), j = seq.axis(1), k = seq.axis(seq.intrinsic() ? 2 : 0);
+  const Eigen::Matrix<F, 3, 1> ha = seq.intrinsic() ? Eigen::Matrix<F, 3, 1>(h.x, h.y, h.z) : Eigen::Matrix<F, 3, 1>(h.z, h.y, h.x);
+  const Eigen::Quaternion<F> eq(q.w, q.x, q.y, q.z);
+  const Eigen::Matrix<F, 3, 1> ea = eq.toRotationMatrix().eulerAngles(i, j, k);
+  auto unit = [](int n) { return Eigen::Matrix<F, 3, 1>::Unit(n); };
+  auto compose = [&](const Eigen::Matrix<F, 3, 1>& a) {
+    return Eigen::Quaternion<F>(Eigen::AngleAxis<F>(a(0), unit(i))) * Eigen::Quaternion<F>(Eigen::AngleAxis<F>(a(1), unit(j))) *
+           Eigen::Quaternion<F>(Eigen::AngleAxis<F>(a(2), unit(k)));
+  };
+  const Eigen::Quaternion<F> from_hamilton = compose(ha), from_eigen = compose(ea);
+  RC_LOG() << seq.name() << " q " << q << "\nhamilton " << h << "\nEigen " << ea(0) << ' ' << ea(1) << ' ' << ea(2) << '\n';
+  const L error_h = rotation_distance(ql{from_hamilton.w(), from_hamilton.x(), from_hamilton.y(), from_hamilton.z()}, widen(q));
+  const L error_e = rotation_distance(ql{from_eigen.w(), from_eigen.x(), from_eigen.y(), from_eigen.z()}, widen(q));
+  worst_cases().record<F>("to_euler's angles vs q, rebuilt by Eigen AngleAxis, eps", double(error_h / eps<F>));
+  worst_cases().record<F>("Eigen eulerAngles vs q, rebuilt by Eigen AngleAxis, eps", double(error_e / eps<F>));
+  RC_ASSERT(error_h <= 16 * eps<F>);
+  RC_ASSERT(error_e <= 16 * eps<F>);  // the oracle itself, so that a mismatch of conventions shows
+}
+
 // from_two_vectors ---------------------------------------------------------------------------
 
 // The exact construction of the same inputs: â, b̂ in long double (their rounding, 2^-64, is far
@@ -713,6 +744,8 @@ HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, q): canonical ranges, third angle 0 at 
                           to_euler_round_trips)
 HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, from_euler(seq, a)) == a within 16 eps / sin d (first, third) and 16 eps (middle), d the middle's distance from its ends",
                           to_euler_inverts_from_euler)
+HAMILTON_TOOLKIT_PROPERTY("to_euler(seq, q) and Eigen eulerAngles both rebuild ±q within 16 eps through Eigen AngleAxis products, all 24 sequences",
+                          to_euler_matches_eigen_euler_angles)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) takes û to v̂ within 24 eps (long double), unit, axis perpendicular to both",
                           from_two_vectors_takes_u_to_v)
 HAMILTON_TOOLKIT_PROPERTY("from_two_vectors(u, v) == Eigen setFromTwoVectors within 24 eps, û·v̂ >= -0.9",
