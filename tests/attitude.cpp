@@ -169,8 +169,8 @@ template<class F> wahba_case<F> observations(std::size_t n) {
 // each, the weights' mantissa products and quotients 3, the sums n), K by up to three times that;
 // ‖δK‖₂ <= 4 ‖δK‖_max. So:
 //  - gap-free: ⟨R(q), B⟩ >= optimum − 2 ‖δK‖: tolerance 8 (n + 8) eps (in units of Σeᵢ = 1);
-//    observed 1.1 (double), 1.7 (float);
-//  - against the oracle: sin θ <= ‖δK‖ / gap: tolerance 8 (n + 8) eps / gap; observed 1.6
+//    observed 2.1 (double), 1.7 (float);
+//  - against the oracle: sin θ <= ‖δK‖ / gap: tolerance 8 (n + 8) eps / gap; observed 2.7
 //    (double), 2.5 (float) in eps / gap.
 // try_align_vectors refuses gaps at most √eps (Σeᵢ = 1); the oracle's gap and hamilton's differ by
 // ‖δK‖, so only gaps clear of √eps by a factor 2 are checked.
