@@ -13,6 +13,7 @@
 #include "math/detail/fp.hpp"
 #include "math/hypot.hpp"
 #include "math/inverse_trig.hpp"
+#include "math/sqrt.hpp"
 #include "math/trig.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
@@ -115,8 +116,9 @@ struct euler_angles {
 };
 
 namespace detail {
-// The rotation by θ about coordinate axis n: cos(θ/2) + sin(θ/2) e_n
-template<class T> constexpr quaternion<T> about_axis(int n, const T& theta) {
+// The rotation by θ about coordinate axis n: cos(θ/2) + sin(θ/2) e_n (in line, so that for a
+// sequence known at compile time the choice of component folds away)
+template<class T> HAMILTON_INLINE constexpr quaternion<T> about_axis(int n, const T& theta) {
   const math::sincos_result<T> h = math::sincos(theta / T(2));
   return {h.cos, n == 0 ? h.sin : T(0), n == 1 ? h.sin : T(0), n == 2 ? h.sin : T(0)};
 }
@@ -144,6 +146,69 @@ template<real_field_scalar T> constexpr quaternion<T> from_euler(euler_sequence 
   return seq.intrinsic() ? q1 * q2 * q3 : q3 * q2 * q1;
 }
 
+namespace detail {
+// to_euler's r = hypot(a, b), s = hypot(c, d) off the plain range (a q far from unit, huge or tiny,
+// zero, infinite or NaN): the robust hypot
+template<class T> struct half_middle_terms { T r, s; };
+template<class T>
+[[gnu::cold, gnu::noinline]] constexpr half_middle_terms<T> robust_half_middle_terms(T a, T b, T c, T d) {
+  return {math::hypot(a, b), math::hypot(c, d)};
+}
+// r and s as √(a² + b²) and √(c² + d²) in double (for float: exact squares, the same bits as
+// math::hypot), where their sum of squares (2 |q|², 2 for a unit q) is in [2^-900, 2^900]: then
+// nothing overflows and the larger sum is normal; the smaller one may underflow only when it is
+// below 2^-120 of the larger, where r or s is far inside gimbal lock's 2 eps and neither the
+// middle angle nor the other two depend on it (hypot's Newton step, and its branch, which random
+// inputs mispredict, are not needed). Otherwise the robust hypot, out of line.
+template<class T> HAMILTON_INLINE constexpr half_middle_terms<T> half_middle(T a, T b, T c, T d) {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    const double r2 = double(a) * double(a) + double(b) * double(b), s2 = double(c) * double(c) + double(d) * double(d);
+    const double n2 = r2 + s2;
+    if (n2 >= 0x1p-900 && n2 <= 0x1p900) [[likely]]
+      return {T(math::detail::sqrt_of_positive(r2)), T(math::detail::sqrt_of_positive(s2))};
+  }
+  return robust_half_middle_terms(a, b, c, d);
+}
+// The angles of the extrinsic proper sequence i, j, i of the quaternion (a, b, c, d) (Bernardes
+// and Viollet's frame; for Tait–Bryan, proper = false, the middle angle from the exact difference
+// of products w q_j − q_i q_k), before the sign of an odd permutation and an intrinsic reversal
+template<class T> struct raw_euler { T first, second, third; bool gimbal_lock; };
+template<class T, bool proper>
+HAMILTON_INLINE constexpr raw_euler<T> proper_frame_angles(T w, T qi, T qj, T qk, bool intrinsic) {
+  namespace fp = math::detail;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T a = proper ? w : T(w - qj), b = proper ? qi : T(qi + qk), c = proper ? qj : T(qj + w), d = proper ? qk : T(qk - qi);
+  const half_middle_terms<T> h = half_middle(a, b, c, d);  // cos and sin of the half middle angle, times |q| (√2 |q|)
+  const T r = h.r, s = h.s;
+  T second;
+  if constexpr (proper) {
+    second = T(2) * math::atan2(s, r);
+  } else {
+    // 2 atan2(s, r) − π/2 = 2 atan2(s − r, s + r), and s² − r² = 4 (w q_j − q_i q_k), formed exactly
+    const fp::two_term<T> p = fp::two_product(w, qj), m = fp::two_product(qi, qk);
+    const T difference = T(T(p.hi - m.hi) + T(p.lo - m.lo));
+    second = T(2) * math::atan2(T(4) * difference, T((s + r) * (s + r)));
+    // within [−π/2, π/2] rounded (twice a rounded π/4 may pass it by an ulp)
+    constexpr T half_pi = T(math::detail::half_pi_hi);
+    second = second > half_pi ? half_pi : second < -half_pi ? -half_pi : second;
+  }
+  const bool at_zero = s <= T(2) * eps * r, at_pi = r <= T(2) * eps * s;
+  T first, third;
+  if (at_zero || at_pi) [[unlikely]] {
+    // Only θ₁ + θ₃ (at zero) or θ₁ − θ₃ (at π) is defined: the third angle (after the reversal of an
+    // intrinsic sequence) is 0
+    const T whole = at_zero ? T(2) * math::atan2(b, a) : T(2) * math::atan2(T(-d), c);
+    first = intrinsic ? T(0) : whole;
+    third = intrinsic ? (at_zero ? whole : T(-whole)) : T(0);
+  } else {
+    const T half_sum = math::atan2(b, a), half_difference = math::atan2(T(-d), c);
+    first = T(half_sum + half_difference);
+    third = T(half_sum - half_difference);
+  }
+  return {wrapped(first), second, wrapped(third), at_zero || at_pi};
+}
+}  // namespace detail
+
 /** The Euler angles of a unit quaternion in the sequence seq, in SciPy's canonical ranges: first
  *  and third in [−π, π], second in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler); the same
  *  for q and −q. Method: Bernardes and Viollet 2022 ("Quaternion to Euler angles conversion: a
@@ -160,12 +225,12 @@ template<real_field_scalar T> constexpr quaternion<T> from_euler(euler_sequence 
  *  (SciPy flags gimbal lock up to 1e-7 from the end, where its arccos is that inaccurate; between
  *  4 eps and 1e-7 hamilton gives the three angles, which rebuild q to a few ulps.)
  *  Precondition: q is unit (as for rotate; if a handler returns, the formulas on q as it is,
- *  scale-free but for overflow and underflow in D). */
-template<real_field_scalar T> constexpr euler_angles<T> to_euler(euler_sequence seq, const quaternion<T>& unit) {
+ *  scale-free but for overflow and underflow in D).
+ *  In line, so that a sequence known at compile time (a literal) folds its permutation away; the
+ *  half-angle terms by plain square roots where |q| is in the plain range. */
+template<real_field_scalar T> HAMILTON_INLINE constexpr euler_angles<T> to_euler(euler_sequence seq, const quaternion<T>& unit) {
   HAMILTON_EXPECTS_VALUE(detail::is_unit_squared_norm(squared_norm(unit)), "to_euler: q is not a unit quaternion", "|q|^2",
                          squared_norm(unit));
-  namespace fp = math::detail;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
   const quaternion<T> q = math::detail::sign_bit(unit.w) ? -unit : unit;  // q and −q: the same angles (w = −0 too)
   // Intrinsic: the extrinsic angles of the reversed sequence, reversed
   const bool intrinsic = seq.intrinsic();
@@ -174,39 +239,12 @@ template<real_field_scalar T> constexpr euler_angles<T> to_euler(euler_sequence 
   const int k = proper ? 3 - i - j : seq.axis(intrinsic ? 0 : 2);
   const T sign = T((i - j) * (j - k) * (k - i) / 2);  // +1 for an even permutation of (x, y, z), −1 for odd
   const T qi = detail::component(q, i), qj = detail::component(q, j), qk = T(detail::component(q, k) * sign);
-  // The quaternion in the frame where the sequence is the proper one i, j, i (Bernardes and Viollet's a, b, c, d)
-  const T a = proper ? q.w : T(q.w - qj), b = proper ? qi : T(qi + qk), c = proper ? qj : T(qj + q.w), d = proper ? qk : T(qk - qi);
-  const T r = math::hypot(a, b), s = math::hypot(c, d);  // cos and sin of the half middle angle, times |q| (√2 |q|)
-  T second;
-  if (proper) {
-    second = T(2) * math::atan2(s, r);
-  } else {
-    // 2 atan2(s, r) − π/2 = 2 atan2(s − r, s + r), and s² − r² = 4 (w q_j − q_i q_k), formed exactly
-    const fp::two_term<T> p = fp::two_product(q.w, qj), m = fp::two_product(qi, qk);
-    const T difference = T(T(p.hi - m.hi) + T(p.lo - m.lo));
-    second = T(2) * math::atan2(T(4) * difference, T((s + r) * (s + r)));
-    // within [−π/2, π/2] rounded (twice a rounded π/4 may pass it by an ulp)
-    constexpr T half_pi = T(math::detail::half_pi_hi);
-    second = second > half_pi ? half_pi : second < -half_pi ? -half_pi : second;
-  }
-  const bool at_zero = s <= T(2) * eps * r, at_pi = r <= T(2) * eps * s;
-  T first, third;
-  if (at_zero || at_pi) {
-    // Only θ₁ + θ₃ (at zero) or θ₁ − θ₃ (at π) is defined: the third angle (after the reversal of an
-    // intrinsic sequence) is 0
-    const T whole = at_zero ? T(2) * math::atan2(b, a) : T(2) * math::atan2(T(-d), c);
-    first = intrinsic ? T(0) : whole;
-    third = intrinsic ? (at_zero ? whole : T(-whole)) : T(0);
-  } else {
-    const T half_sum = math::atan2(b, a), half_difference = math::atan2(T(-d), c);
-    first = T(half_sum + half_difference);
-    third = T(half_sum - half_difference);
-  }
-  first = detail::wrapped(first);
-  third = detail::wrapped(third);
-  if (!proper) third = T(T(third * sign) + T(0));  // + 0: a zero third angle is +0, not −0
-  if (intrinsic) return {{third, second, first}, at_zero || at_pi};
-  return {{first, second, third}, at_zero || at_pi};
+  // The angles in the frame where the sequence is the proper one i, j, i
+  const detail::raw_euler<T> e = proper ? detail::proper_frame_angles<T, true>(q.w, qi, qj, qk, intrinsic)
+                                        : detail::proper_frame_angles<T, false>(q.w, qi, qj, qk, intrinsic);
+  const T third = proper ? e.third : T(T(e.third * sign) + T(0));  // + 0: a zero third angle is +0, not −0
+  if (intrinsic) return {{third, e.second, e.first}, e.gimbal_lock};
+  return {{e.first, e.second, third}, e.gimbal_lock};
 }
 
 }  // namespace hamilton
