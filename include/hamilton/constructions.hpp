@@ -49,30 +49,92 @@ template<class T> constexpr quaternion<T> unit_vectors_rotation(const vec3<T>& a
   const T r = T(1) / math::sqrt(nh * nh + nd * nd), s = nd * r;
   return {T(nh * r), T(n.x * s), T(n.y * s), T(n.z * s)};
 }
+
+// The half-way vector of u and v with |u|² = su and |v|² = sv in the plain range: â = u (1/|u|),
+// b̂ = v (1/|v|) (each within 3u of unit length and direction), h = â + b̂ (each component within u
+// of itself: exact by Sterbenz where they cancel) and |h|².
+template<class T> struct half_way {
+  vec3<T> a, h;
+  T squared_norm_h;
+};
+template<class T> HAMILTON_INLINE constexpr half_way<T> half_way_of_plain(const vec3<T>& u, const vec3<T>& v, const T& su, const T& sv) {
+  const T ru = T(1) / root_of_plain_sum(su), rv = T(1) / root_of_plain_sum(sv);
+  const vec3<T> a{T(u.x * ru), T(u.y * ru), T(u.z * ru)}, h{T(a.x + T(v.x * rv)), T(a.y + T(v.y * rv)), T(a.z + T(v.z * rv))};
+  return {a, h, squared_norm(h)};
+}
+// The bisector form applies where |h|² >= 64 eps: |h| >= 8 √eps, not nearly opposite.
+template<class T> inline constexpr T bisector_floor = T(64) * std::numeric_limits<T>::epsilon();
+// The rotation from â to b̂ by their half-way vector h = â + b̂: (|h|/2, (â × h)/|h|), scaled by
+// |h| to (|h|²/2, â × h) and normalized, one square root. |h|/2 = cos(θ/2) within a few u
+// absolute for every θ, and â × h = â × b̂ formed with the short h is accurate to a few u
+// relative to |h| near opposite vectors, absolutely near parallel ones; it is perpendicular to â
+// and (in exact arithmetic) to b̂. Its length is |â| |h| sin∠(â, h), where ∠(â, h) = θ/2 up to the
+// tilt τ <= 6u/|h| of h from the bisector that the lengths' rounding makes: only τ² enters where
+// ∠(â, h) is near a right angle, and |h| >= 8 √eps keeps τ²/2 below u/8. So q is unit within a few
+// eps and takes â to b̂ within a few eps, the axis perpendicular to both.
+template<class T> HAMILTON_INLINE constexpr quaternion<T> bisector_rotation(const half_way<T>& p) {
+  const vec3<T> c = cross(p.a, p.h);
+  const T w = p.squared_norm_h * T(0.5);
+  const T r = T(1) / root_of_plain_sum(sum_of_squares(w, c.x, c.y, c.z));
+  return {T(w * r), T(c.x * r), T(c.y * r), T(c.z * r)};
+}
+// u scaled by the power of two that brings its largest magnitude into [1, 2) (a subnormal one to
+// at least 2): the same direction, its |u|² in the plain range, exactly (for finite non-zero u).
+template<class T> constexpr vec3<T> unit_scaled(const vec3<T>& u) {
+  const int k = unit_scale_shift(largest_magnitude(u.x, u.y, u.z));
+  namespace fp = math::detail;
+  return {fp::scale_by_power_of_two(u.x, k), fp::scale_by_power_of_two(u.y, k), fp::scale_by_power_of_two(u.z, k)};
+}
+// from_two_vectors' uncommon inputs, out of line: a length outside the plain range (huge, tiny,
+// subnormal), scaled by a power of two into it, which gives the bits of the common path for the
+// scaled vectors; nearly opposite directions (|h|² < 64 eps), and zero, infinite or NaN vectors
+// (a violated precondition), by the robust construction from the normalized vectors.
+// (The components by value: no store of u and v on the common path.)
+template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> two_vectors_uncommon(T ux, T uy, T uz, T vx, T vy, T vz) {
+  const vec3<T> u{ux, uy, uz}, v{vx, vy, vz};
+  if (is_direction(u) && is_direction(v)) {
+    const vec3<T> a = unit_scaled(u), b = unit_scaled(v);
+    const half_way<T> p = half_way_of_plain(a, b, squared_norm(a), squared_norm(b));
+    if (p.squared_norm_h >= bisector_floor<T>) return bisector_rotation(p);
+  }
+  return unit_vectors_rotation(unchecked_normalize(u), unchecked_normalize(v));
+}
+
+// The common case of from_two_vectors, two tests: |u|² and |v|² in the plain range, and u and v
+// not nearly opposite (|h|² >= 64 eps): the bisector form, three square roots and three
+// divisions. The rest apart (two_vectors_uncommon): the same rotation within a few eps.
+template<class T> HAMILTON_INLINE constexpr quaternion<T> two_vectors_rotation(const vec3<T>& u, const vec3<T>& v) {
+  const T su = plain_sum_of_squares(u.x, u.y, u.z), sv = plain_sum_of_squares(v.x, v.y, v.z);
+  if (is_plain_sum(su) && is_plain_sum(sv)) [[likely]] {
+    const half_way<T> p = half_way_of_plain(u, v, su, sv);
+    if (p.squared_norm_h >= bisector_floor<T>) [[likely]] return bisector_rotation(p);
+  }
+  return two_vectors_uncommon(u.x, u.y, u.z, v.x, v.y, v.z);
+}
 }  // namespace detail
 
 /** The rotation by the smallest angle that takes the direction of u to that of v: by
  *  θ = angle(u, v) in [0, π] about u × v, a unit quaternion (Eigen's `setFromTwoVectors`, GLM's
  *  `rotation`). Any non-zero lengths, huge and subnormal ones too (u and v are normalized first).
- *  Robust where u × v is small: for nearly parallel and nearly opposite vectors the half angle's
- *  cosine and sine are |û + v̂|/2 and |û − v̂|/2, accurate to a few eps, and the axis is made
- *  perpendicular to û, so that rotate(q, û) == v̂ within a few eps for every pair (see
- *  detail::unit_vectors_rotation). For opposite directions (v̂ = −û to rounding: |û + v̂| <= 4 eps,
- *  as for every v = −c u), where every perpendicular axis is a shortest arc, the axis is the
- *  deterministic û × e normalized, e the coordinate axis of û's smallest component in magnitude
- *  (the first of equal ones): `from_two_vectors(x, -x)` is the half turn about x × y = z, the
- *  quaternion k.
+ *  Robust where u × v is small: the half angle's cosine is |û + v̂|/2 and the axis is formed
+ *  perpendicular to û (as û × (û + v̂) where that is accurate, by Gram–Schmidt steps for nearly
+ *  opposite vectors, with sin(θ/2) = |û − v̂|/2 there), so that rotate(q, û) == v̂ within a few eps
+ *  for every pair (see detail::two_vectors_rotation and detail::unit_vectors_rotation). For
+ *  opposite directions (v̂ = −û to rounding: |û + v̂| <= 4 eps, as for every v = −c u), where
+ *  every perpendicular axis is a shortest arc, the axis is the deterministic û × e normalized, e
+ *  the coordinate axis of û's smallest component in magnitude (the first of equal ones):
+ *  `from_two_vectors(x, -x)` is the half turn about x × y = z, the quaternion k.
  *  Precondition: u and v are finite and not zero (if a handler returns: NaN components);
  *  `try_from_two_vectors` is the checked form. */
 template<real_field_scalar T> constexpr quaternion<T> from_two_vectors(const vec3<T>& u, const vec3<T>& v) {
   if (!HAMILTON_CHECK(detail::is_direction(u) && detail::is_direction(v), "from_two_vectors: u or v is zero, infinite or NaN"))
     return detail::all_nan<T>();
-  return detail::unit_vectors_rotation(detail::unchecked_normalize(u), detail::unchecked_normalize(v));
+  return detail::two_vectors_rotation(u, v);
 }
 /** from_two_vectors(u, v), or nullopt when u or v is zero, infinite or NaN. */
 template<real_field_scalar T> constexpr std::optional<quaternion<T>> try_from_two_vectors(const vec3<T>& u, const vec3<T>& v) {
   if (!(detail::is_direction(u) && detail::is_direction(v))) return std::nullopt;
-  return detail::unit_vectors_rotation(detail::unchecked_normalize(u), detail::unchecked_normalize(v));
+  return detail::two_vectors_rotation(u, v);
 }
 
 namespace detail {

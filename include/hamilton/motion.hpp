@@ -14,7 +14,8 @@ namespace hamilton {
  *  solution, not a first-order step (so |q| stays 1 to rounding, and N steps of a constant ω are
  *  the closed form q · from_rotation_vector(N ω dt) within N times a few ulps). For a world-frame
  *  ω, `from_rotation_vector(ω * dt) * q`. Example: `q = integrate(q, gyro, 0.01);` */
-template<real_field_scalar T> constexpr quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, const T& dt) {
+template<real_field_scalar T>
+HAMILTON_INLINE constexpr quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, const T& dt) {
   return q * from_rotation_vector(vec3<T>{T(omega.x * dt), T(omega.y * dt), T(omega.z * dt)});
 }
 

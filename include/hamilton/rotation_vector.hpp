@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
 #include "concepts.hpp"
 #include "detail/scalar.hpp"
@@ -16,6 +17,46 @@ namespace detail {
 // Below this x the series of sin(x)/x and of atan(x)/x replace the quotients (2^-8: their first
 // omitted terms, x^6/5040 and x^8/9, are below 2^-60 there)
 template<class T> inline constexpr T series_below = T(1) / T(256);
+
+// cos(θ/2) + r sin(θ/2)/θ from θ = |r| (finite): for x = θ/2 < 2^-8 sin(θ/2)/θ is
+// (1 − x²/6 + x⁴/120)/2, else the quotient (θ = 2x exactly there).
+template<class T> HAMILTON_INLINE constexpr quaternion<T> rotation_of_angle(const vec3<T>& r, const T& theta) {
+  const T x = theta / T(2);
+  math::sincos_result<T> half;
+  if constexpr (std::is_same_v<T, float>) {
+    // math::sincos(x) for 0 <= x < π/4 (the common θ < π/2), where its reduction gives r = x and
+    // quadrant 0: the two kernels in double, each rounded once (the same bits), without the
+    // reduction and the quadrant's placement in the integer registers
+    if (double(x) < math::detail::pio4_below) {
+      const math::detail::float_sin_cos k = math::detail::float_kernels_both(double(x));
+      half = {float(k.sin), float(k.cos)};
+    } else {
+      half = math::sincos(x);
+    }
+  } else {
+    half = math::sincos(x);
+  }
+  T f;
+  if (x < series_below<T>) {
+    const T z = x * x;
+    f = (T(1) - z / T(6) + z * z / T(120)) / T(2);
+  } else {
+    f = half.sin / theta;
+  }
+  return {half.cos, r.x * f, r.y * f, r.z * f};
+}
+// from_rotation_vector of every r: the overflow-safe |r| (zero, subnormal and huge r), and the
+// precondition's check (a NaN or infinite component).
+template<class T> constexpr quaternion<T> rotation_vector_general(const vec3<T>& r) {
+  const T theta = norm(r);
+  HAMILTON_EXPECTS_VALUE(theta <= std::numeric_limits<T>::max(), "from_rotation_vector: |r| is not finite", "|r|", theta);
+  return rotation_of_angle(r, theta);
+}
+// The same, out of line, for from_rotation_vector's uncommon inputs
+// (the components by value: no store of r on the common path)
+template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> rotation_vector_uncommon(T x, T y, T z) {
+  return rotation_vector_general(vec3<T>{x, y, z});
+}
 }  // namespace detail
 
 /** The unit quaternion of the rotation by θ = |r| about r/|r|: cos(θ/2) + r sin(θ/2)/θ, the
@@ -26,20 +67,16 @@ template<class T> inline constexpr T series_below = T(1) / T(256);
  *  turns the long way (to_rotation_vector gives back the short one).
  *  Precondition: |r| is finite (a NaN or infinite component violates it; if a handler returns:
  *  NaN components). `from_rotation_vector(vec3<double>{0, 0, pi / 2})` turns x into y. */
-template<real_field_scalar T> constexpr quaternion<T> from_rotation_vector(const vec3<T>& r) {
-  const T theta = norm(r);
-  HAMILTON_EXPECTS_VALUE(theta <= std::numeric_limits<T>::max(), "from_rotation_vector: |r| is not finite", "|r|", theta);
-  const T x = theta / T(2);
-  const math::sincos_result<T> half = math::sincos(x);
-  // sin(θ/2)/θ: for x < 2^-8 (1 − x²/6 + x⁴/120)/2, else the quotient (θ = 2x exactly there)
-  T f;
-  if (x < detail::series_below<T>) {
-    const T z = x * x;
-    f = (T(1) - z / T(6) + z * z / T(120)) / T(2);
+template<real_field_scalar T> HAMILTON_INLINE constexpr quaternion<T> from_rotation_vector(const vec3<T>& r) {
+  if constexpr (detail::is_ieee_scalar<T>) {
+    // The common case, one test: |r|² in the plain range, where |r| is its root (summed as norm
+    // sums it, the same bits); zero, tiny, huge, infinite and NaN r out of line.
+    const T s = detail::plain_sum_of_squares(r.x, r.y, r.z, T(0));
+    if (detail::is_plain_sum(s)) [[likely]] return detail::rotation_of_angle(r, detail::root_of_plain_sum(s));
+    return detail::rotation_vector_uncommon(r.x, r.y, r.z);
   } else {
-    f = half.sin / theta;
+    return detail::rotation_vector_general(r);
   }
-  return {half.cos, r.x * f, r.y * f, r.z * f};
 }
 
 /** The rotation vector θu of a unit quaternion: θ in [0, π] the angle, u the unit axis; the same
