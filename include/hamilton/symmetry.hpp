@@ -41,8 +41,10 @@ template<> struct polyhedral_constants<double> {
 // non-zero component positive: q = n/2 or n/√2. In order: 2, 2i, 2j, 2k; 1 ± i ± j ± k, the signs
 // of (i, j, k) counting +++, ++−, +−+, ..., −−−; then a ± b for the pairs (a, b) = (1, i), (1, j),
 // (1, k), (i, j), (i, k), (j, k), + before −.
-constexpr std::array<quaternion<int>, 24> octahedral_numerators() {
-  std::array<quaternion<int>, 24> g{};
+// (A template, as octahedral_group_matrices below, so that a translation unit that does not use
+// them instantiates nothing of quaternion<int> and mat3<int>: 5% of the umbrella's compile time.)
+template<class I = int> constexpr std::array<quaternion<I>, 24> octahedral_numerators() {
+  std::array<quaternion<I>, 24> g{};
   g[0] = {2, 0, 0, 0};
   g[1] = {0, 2, 0, 0};
   g[2] = {0, 0, 2, 0};
@@ -108,12 +110,12 @@ constexpr std::array<quaternion<T>, 24> octahedral_group() {
  *  `octahedral_group_matrices()[i]` to rounding (exactly but for the ±1/√2 elements, whose
  *  matrices have entries within 2 eps of it: 1/√2 is rounded). Row-major, acting on column
  *  vectors, as to_matrix. `octahedral_group_matrices()[12] * vec3<int>{0, 1, 0} == vec3<int>{0, 0, 1}`. */
-constexpr std::array<mat3<int>, 24> octahedral_group_matrices() {
-  const std::array<quaternion<int>, 24> n = detail::octahedral_numerators();
-  std::array<mat3<int>, 24> g{};
+template<ring_scalar I = int> constexpr std::array<mat3<I>, 24> octahedral_group_matrices() {
+  const std::array<quaternion<I>, 24> n = detail::octahedral_numerators<I>();
+  std::array<mat3<I>, 24> g{};
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const mat3<int> s = sandwich_matrix(n[i]);  // |n|² R, exactly
-    const int d = squared_norm(n[i]);
+    const mat3<I> s = sandwich_matrix(n[i]);  // |n|² R, exactly
+    const I d = squared_norm(n[i]);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) g[i].m[r][c] = s.m[r][c] / d;
   }
