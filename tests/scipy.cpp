@@ -32,6 +32,7 @@
 #include <hamilton/from_matrix.hpp>
 #include <hamilton/interpolation.hpp>
 #include <hamilton/quaternion.hpp>
+#include <hamilton/rotation.hpp>
 #include <hamilton/rotation_vector.hpp>
 
 #include "support/worst_case.hpp"
@@ -126,7 +127,7 @@ TEST_CASE("from_euler(seq, a) == SciPy from_euler(seq, a) within 8 eps (as ±q),
   }
 }
 
-TEST_CASE("from_matrix(m) == SciPy from_matrix(m) within 8 eps (as ±q): random, 180 degree turns, near the identity") {
+TEST_CASE("from_matrix(m) == SciPy from_matrix(m) within 8 eps (as ±q): random, 180 degree turns, near the identity; to_matrix of SciPy's q is m within 8 eps (as_matrix)") {
   const std::vector<vector_line> lines = read_vectors("matrix");
   REQUIRE(lines.size() == 72);
   for (const vector_line& line : lines) {
@@ -138,6 +139,16 @@ TEST_CASE("from_matrix(m) == SciPy from_matrix(m) within 8 eps (as ±q): random,
     INFO("m " << n[0] << ' ' << n[1] << ' ' << n[2] << " / " << n[3] << ' ' << n[4] << ' ' << n[5] << " / " << n[6] << ' ' << n[7] << ' ' << n[8]);
     CHECK(error <= 8 * eps);
     CHECK(h.w >= 0);
+    // as_matrix: to_matrix of SciPy's quaternion is m again within 8 eps entrywise: SciPy's q is
+    // within about 1.5 eps of m's exact quaternion (its from_matrix, compared above), which moves
+    // an entry, a quadratic form in q with coefficients up to 2, by up to 4 times that, and
+    // to_matrix's own rounding is 2 eps. Observed: 3 eps.
+    const hamilton::mat3<double> back = to_matrix(quaternion_at(n, 9));
+    double largest = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) largest = std::fmax(largest, std::fabs(back.m[i][j] - m.m[i][j]));
+    worst_cases().record<double>("to_matrix(SciPy's q) vs the matrix (as_matrix), eps", largest / eps);
+    CHECK(largest <= 8 * eps);
   }
 }
 
