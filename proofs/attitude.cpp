@@ -63,6 +63,15 @@ static_assert(mean(std::array<qd, 2>{turn(0.3), turn(0.9)}, std::array<double, 2
                   mean(std::array<qd, 2>{turn(0.3), turn(0.9)}, std::array<double, 2>{1e-300, 1e-300}) ==
                       mean(std::array<qd, 2>{turn(0.3), turn(0.9)}),
               "a zero weight drops a rotation; the weights' scale does not matter (also 1e-300)");
+static_assert([] {
+  // a subnormal weight: the Jacobi rotation of a tiny off-diagonal entry beside a large gap (t = e/(2d),
+  // no d/e, which overflows: GCC refuses that in constant evaluation)
+  const std::array<qd, 3> r{qd{1, 0, 0, 0}, qd{0.6, 0.8, 0, 0}, qd{0.6, 0, 0.8, 0}};
+  return same_rotation(mean(r, std::array<double, 3>{1, 1, 1e-320}), mean(std::array<qd, 2>{r[0], r[1]}), 2 * eps) &&
+         try_align_vectors(std::array<vd, 3>{vd{1, 0, 0}, vd{0, 1, 0}, vd{0, 0, 1e-300}},
+                           std::array<vd, 3>{vd{0.6, 0.8, 0}, vd{-0.8, 0.6, 0}, vd{0, 0.6e-20, 0.8e-20}})
+             .has_value();
+}(), "subnormal weights and nearly vanishing pairs evaluate at compile time too");
 constexpr qd center = from_axis_angle(vd{1, -2, 0.5}, 2.5);
 static_assert([] {
   // six rotations at ±δ about the three axes around a center: the mean is the center

@@ -177,7 +177,6 @@ template<class F> wahba_case<F> observations(std::size_t n) {
 template<class F> void align_vectors_matches_eigen() {
   const std::size_t n = std::size_t(*rc::gen::inRange(2, 13));
   const wahba_case<F> c = observations<F>(n);
-  const quaternion<F> h = align_vectors(c.from, c.to, c.weights);
   std::vector<L> e(n);
   L largest_log = -std::numeric_limits<L>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
@@ -199,6 +198,17 @@ template<class F> void align_vectors_matches_eigen() {
   const matrix3l r = svd.matrixU() * Eigen::DiagonalMatrix<L, 3>(1, 1, d) * svd.matrixV().transpose();
   const Eigen::Quaternion<L> oracle(r);
   const L optimum = s(0) + s(1) + d * s(2), gap = 2 * (s(1) + d * s(2));
+  RC_TAG(gap > 2 * root_eps<F> ? "well posed" : gap < root_eps<F> / 2 ? "degenerate" : "near the threshold");
+  // the checking align_vectors only where try_align_vectors says the problem is well posed (a
+  // degenerate one is a precondition failure: the sanitizer build's ENFORCE mode aborts on it)
+  const std::optional<quaternion<F>> checked = try_align_vectors(c.from, c.to, c.weights);
+  if (!checked) {
+    RC_ASSERT(!(gap > 2 * root_eps<F>));
+    return;
+  }
+  RC_ASSERT(!(gap < root_eps<F> / 2));
+  const quaternion<F> h = align_vectors(c.from, c.to, c.weights);
+  RC_ASSERT(*checked == h);
   const vector4l q = widen(h);
   const Eigen::Quaternion<L> qh(q(0), q(1), q(2), q(3));
   const L achieved = (qh.normalized().toRotationMatrix().cwiseProduct(b)).sum();
@@ -210,14 +220,6 @@ template<class F> void align_vectors_matches_eigen() {
   worst_cases().record<F>("align_vectors vs Eigen SVD, eps / gap", double(error));
   RC_ASSERT(error <= L(8 * (n + 8)));
   RC_ASSERT(h.w >= 0);
-  const std::optional<quaternion<F>> checked = try_align_vectors(c.from, c.to, c.weights);
-  if (gap > 2 * root_eps<F>) {
-    RC_ASSERT(checked.has_value());
-    RC_ASSERT(*checked == h);
-  } else if (gap < root_eps<F> / 2) {
-    RC_ASSERT(!checked.has_value());
-  }
-  RC_TAG(gap > 2 * root_eps<F> ? "well posed" : gap < root_eps<F> / 2 ? "degenerate" : "near the threshold");
 }
 
 // Exact observations (but for rotate's rounding, 2 eps) of three orthogonal directions f̂ᵢ with
@@ -234,7 +236,7 @@ template<class F> void align_vectors_recovers_the_attitude() {
   std::vector<vec3<F>> from, to;
   F smallest = std::numeric_limits<F>::max(), total = 0;
   for (const vec3<F>& v : {a, p, k}) {
-    const int j = *rc::gen::inRange(-4, 5);
+    const int j = *rc::gen::inRange(-2, 3);  // the gap >= 4 min eᵢ / Σeᵢ >= 5e-3: well posed in float too
     const vec3<F> f{std::ldexp(v.x, j), std::ldexp(v.y, j), std::ldexp(v.z, j)};
     from.push_back(f);
     to.push_back(rotate(attitude, f));

@@ -157,9 +157,12 @@ template<class T>
 // r and s as √(a² + b²) and √(c² + d²) in double (for float: exact squares, the same bits as
 // math::hypot), where their sum of squares (2 |q|², 2 for a unit q) is in [2^-900, 2^900]: then
 // nothing overflows and the larger sum is normal; the smaller one may underflow only when it is
-// below 2^-120 of the larger, where r or s is far inside gimbal lock's 2 eps and neither the
-// middle angle nor the other two depend on it (hypot's Newton step, and its branch, which random
-// inputs mispredict, are not needed). Otherwise the robust hypot, out of line.
+// below 2^-120 of the larger, far inside gimbal lock's 2 eps, where the first and third angles do
+// not depend on it. (A proper sequence's middle angle, 2 atan2(s, r), then keeps its absolute
+// accuracy but not its relative one: in double it loses digits below s = 2^-511 and is 0 below
+// about 2^-537, where hypot kept them; an angle under 1e-154 rad.) Within 1–2 ulps of hypot
+// otherwise (hypot's Newton step, and its branch, which random inputs mispredict, are not needed).
+// Otherwise the robust hypot, out of line.
 template<class T> HAMILTON_INLINE constexpr half_middle_terms<T> half_middle(T a, T b, T c, T d) {
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     const double r2 = double(a) * double(a) + double(b) * double(b), s2 = double(c) * double(c) + double(d) * double(d);

@@ -70,9 +70,12 @@ template<class T> [[gnu::cold, gnu::noinline]] constexpr quaternion<T> rotation_
 template<real_field_scalar T> HAMILTON_INLINE constexpr quaternion<T> from_rotation_vector(const vec3<T>& r) {
   if constexpr (detail::is_ieee_scalar<T>) {
     // The common case, one test: |r|² in the plain range, where |r| is its root (summed as norm
-    // sums it, the same bits); zero, tiny, huge, infinite and NaN r out of line.
+    // sums it, the same bits); tiny (not zero), huge, infinite and NaN r out of line.
     const T s = detail::plain_sum_of_squares(r.x, r.y, r.z, T(0));
     if (detail::is_plain_sum(s)) [[likely]] return detail::rotation_of_angle(r, detail::root_of_plain_sum(s));
+    // r = 0 (a gyro at rest) in line too: the series at θ = 0, (1, r/2), r's signed zeros kept,
+    // as the general path gives. (Not s == 0: constant evaluation makes s 0 for a huge r too.)
+    if (r.x == T(0) && r.y == T(0) && r.z == T(0)) return detail::rotation_of_angle(r, T(0));
     return detail::rotation_vector_uncommon(r.x, r.y, r.z);
   } else {
     return detail::rotation_vector_general(r);

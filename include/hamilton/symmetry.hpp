@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <concepts>
 #include <cstddef>
 
 #include "concepts.hpp"
@@ -43,7 +44,7 @@ template<> struct polyhedral_constants<double> {
 // (1, k), (i, j), (i, k), (j, k), + before −.
 // (A template, as octahedral_group_matrices below, so that a translation unit that does not use
 // them instantiates nothing of quaternion<int> and mat3<int>: 5% of the umbrella's compile time.)
-template<class I = int> constexpr std::array<quaternion<I>, 24> octahedral_numerators() {
+template<std::signed_integral I = int> constexpr std::array<quaternion<I>, 24> octahedral_numerators() {
   std::array<quaternion<I>, 24> g{};
   g[0] = {2, 0, 0, 0};
   g[1] = {0, 2, 0, 0};
@@ -110,7 +111,7 @@ constexpr std::array<quaternion<T>, 24> octahedral_group() {
  *  `octahedral_group_matrices()[i]` to rounding (exactly but for the ±1/√2 elements, whose
  *  matrices have entries within 2 eps of it: 1/√2 is rounded). Row-major, acting on column
  *  vectors, as to_matrix. `octahedral_group_matrices()[12] * vec3<int>{0, 1, 0} == vec3<int>{0, 0, 1}`. */
-template<ring_scalar I = int> constexpr std::array<mat3<I>, 24> octahedral_group_matrices() {
+template<std::signed_integral I = int> constexpr std::array<mat3<I>, 24> octahedral_group_matrices() {
   const std::array<quaternion<I>, 24> n = detail::octahedral_numerators<I>();
   std::array<mat3<I>, 24> g{};
   for (std::size_t i = 0; i < g.size(); ++i) {

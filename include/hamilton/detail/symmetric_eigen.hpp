@@ -31,9 +31,9 @@ template<class T> struct symmetric4_eigen {
 // the convergence is quadratic (a 4×4 takes 3 to 6 sweeps); at most 16 sweeps. In the common
 // range the rotation comes from d = a_qq − a_pp and e = 2 a_pq without τ's quotient: two roots and
 // one reciprocal (which saves a division in the chain of dependent operations, about 15% of a mean
-// of 16); tiny or huge d and e take τ itself, which is taken as 1/(2τ) where τ² would pass
-// 1/eps², so no overflow or NaN arises for finite entries (the callers scale them to at most a
-// few units).
+// of 16); tiny or huge d and e take τ = d/e itself, or t = e/(2d) where |e| <= eps |d| (so that
+// d/e, which a subnormal e could take to infinity, is not formed), so no overflow or NaN arises
+// for finite entries (the callers scale them to at most a few units).
 template<class T> constexpr symmetric4_eigen<T> jacobi_eigen(symmetric4<T> m) {
   constexpr T eps = std::numeric_limits<T>::epsilon();
   constexpr T big_tau = T(1) / eps;  // beyond it, √(1 + τ²) = |τ| to rounding
@@ -66,7 +66,13 @@ template<class T> constexpr symmetric4_eigen<T> jacobi_eigen(symmetric4<T> m) {
           c = T(h * f);
           s = d < T(0) ? T(-e * f) : T(e * f);
           t = d < T(0) ? T(-e / h) : T(e / h);
-        } else {  // tiny or huge entries: τ itself, whose square is not formed past 1/eps²
+        } else if (ae <= ad * eps) {
+          // |τ| >= 1/eps: t = 1/(2τ) = e/(2d) to rounding, without τ = d/e, which may overflow
+          // for a tiny e (constant evaluation refuses an infinity)
+          t = T(e / (T(2) * d));
+          c = T(1) / math::sqrt(T(T(1) + t * t));
+          s = T(t * c);
+        } else {  // tiny or huge entries, |τ| < 1/eps: τ itself, whose square is then below 1/eps²
           const T tau = d / e;
           const T magnitude = tau < T(0) ? T(-tau) : tau;
           t = magnitude > big_tau ? T(T(1) / (T(2) * magnitude)) : T(T(1) / T(magnitude + math::sqrt(T(T(1) + tau * tau))));
