@@ -78,10 +78,6 @@ template<class T> struct wahba_solution {
   quaternion<T> q;
   bool well_posed;  // the arguments were valid and the top eigenvalue is well separated
 };
-template<class T> constexpr bool is_finite_vector(const vec3<T>& v) {
-  constexpr T top = std::numeric_limits<T>::max();
-  return -top <= v.x && v.x <= top && -top <= v.y && v.y <= top && -top <= v.z && v.z <= top;
-}
 // A positive value as m 2^e with m in [1, 2) (binary floating point; other types: m = x, e = 0),
 // and back; so that products of lengths and weights neither overflow nor underflow.
 template<class T> struct binary_scaled {
@@ -134,7 +130,7 @@ constexpr wahba_solution<T> wahba(const F& from, const V& to, bool weighted, con
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const T w = weighted ? weights[i] : T(1);
-    if (!(T(0) <= w && w <= top && is_finite_vector(f[i]) && is_finite_vector(t[i]))) {
+    if (!(T(0) <= w && w <= top && is_finite(f[i]) && is_finite(t[i]))) {
       valid = false;
       break;
     }

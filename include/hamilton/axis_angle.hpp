@@ -32,11 +32,7 @@ template<class T> inline constexpr T largest_finite = std::numeric_limits<T>::ma
 
 // The axis is a direction: every component finite (not NaN), and not all zero. Comparisons
 // only, which constant evaluation allows on NaN.
-template<class T> constexpr bool is_direction(const vec3<T>& a) {
-  constexpr T inf = std::numeric_limits<T>::infinity();
-  return -inf < a.x && a.x < inf && -inf < a.y && a.y < inf && -inf < a.z && a.z < inf &&
-         !(a.x == T(0) && a.y == T(0) && a.z == T(0));
-}
+template<class T> constexpr bool is_direction(const vec3<T>& a) { return is_finite(a) && !is_zero(a); }
 
 // The uncommon inputs, out of the common path: huge, tiny or subnormal axes, scaled by a power
 // of two first (see unit_scale_shift) so that |axis| is finite and of full precision; a NaN

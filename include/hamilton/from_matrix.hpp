@@ -14,18 +14,6 @@
 
 namespace hamilton {
 namespace detail {
-// G − I's largest entry in magnitude for the Gram matrix G = AᵀA: 0 for an orthogonal A; NaN if an
-// entry is NaN (a NaN is kept: `!(e <= d)`), which then fails every `<=` test.
-template<class T> constexpr T orthogonality_defect(const mat3<T>& gram) {
-  T d = T(0);
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j) {
-      const T magnitude = absolute(T(gram.m[i][j] - (i == j ? T(1) : T(0))));
-      if (!(magnitude <= d)) d = magnitude;
-    }
-  return d;
-}
-
 // Every entry of A in [−2, 2], by comparisons only, so that huge, infinite and NaN entries fail
 // without arithmetic (which constant evaluation refuses on them)
 template<class T> constexpr bool entries_in_near_range(const mat3<T>& a) {
@@ -42,8 +30,8 @@ template<class T> HAMILTON_INLINE constexpr mat3<T> gram_matrix(const mat3<T>& a
   const T g01 = dot(c0, c1), g02 = dot(c0, c2), g12 = dot(c1, c2);
   return {{{dot(c0, c0), g01, g02}, {g01, dot(c1, c1), g12}, {g02, g12, dot(c2, c2)}}};
 }
-// orthogonality_defect(gram) <= bound, for a bound >= 0 (a NaN entry fails it): a test an entry,
-// each a branch that is predicted taken
+// Every entry of G − I within ±bound for the Gram matrix G = AᵀA and a bound >= 0 (0 for an
+// orthogonal A; a NaN entry fails it): a test an entry, each a branch that is predicted taken
 template<class T> HAMILTON_INLINE constexpr bool is_orthogonal_within(const mat3<T>& g, const T& bound) {
   auto within = [&](const T& e) { return e <= bound && -bound <= e; };
   return within(T(g.m[0][0] - T(1))) && within(T(g.m[1][1] - T(1))) && within(T(g.m[2][2] - T(1))) && within(g.m[0][1]) &&
@@ -84,13 +72,13 @@ template<class T> constexpr mat3<T> orthogonal_polar_factor_given_gram(const mat
   mat3<T> x = a;
   for (int step = 0; step < 8; ++step) {
     if (step > 0) gram = gram_matrix(x);
-    const T d = orthogonality_defect(gram);
-    if (d <= 4 * eps) break;
+    if (is_orthogonal_within(gram, T(4) * eps)) break;
+    const bool last = is_orthogonal_within(gram, root_eps);
     mat3<T> b{};  // (3I − XᵀX)/2
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) b.m[i][j] = ((i == j ? T(3) : T(0)) - gram.m[i][j]) / T(2);
     x = x * b;
-    if (d <= root_eps) break;
+    if (last) break;
   }
   return x;
 }

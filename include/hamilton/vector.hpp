@@ -79,6 +79,12 @@ template<ring_scalar T> HAMILTON_INLINE constexpr T squared_norm(const vec3<T>& 
  *  else NaN if one is NaN. */
 template<real_field_scalar T> HAMILTON_INLINE constexpr T norm(const vec3<T>& a) { return detail::norm_of(a.x, a.y, a.z, T(0)); }
 namespace detail {
+// Every component finite (not inf, not NaN), by comparisons only, which constant evaluation
+// allows on NaN
+template<class T> constexpr bool is_finite(const vec3<T>& a) {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  return -inf < a.x && a.x < inf && -inf < a.y && a.y < inf && -inf < a.z && a.z < inf;
+}
 template<class T> HAMILTON_INLINE constexpr bool is_zero(const vec3<T>& a) { return bool(a.x == T(0)) && bool(a.y == T(0)) && bool(a.z == T(0)); }
 // NaN anywhere gives NaN; else the direction of the infinite components (as normalize of a
 // quaternion: ±1 where a component is ±inf, 0 elsewhere, normalized).
